@@ -1,6 +1,7 @@
 //! Consistency checks by central finite differences, for both materials:
 //! the tangent `ℂ = 2 ∂S/∂C` against differences of S (relative 1e-6), the stress
-//! `S = 2 ∂W/∂C` against differences of the energy, and objectivity of the Cauchy stress.
+//! `S = 2 ∂W/∂C` against differences of the energy, and objectivity of the Cauchy stress;
+//! the stress alone (`isochoric_stress`) is bit-identical to the stress beside the tangent.
 
 use nalgebra::{Matrix3, Matrix6, Rotation3, Vector3};
 use spine_tissue::material::{
@@ -122,6 +123,20 @@ fn tangent_matches_finite_differences_of_stress() {
             let rel = (di - di_fd).abs().max() / di.abs().max();
             assert!(rel < 1e-6, "{name}: relative isochoric tangent error {rel}");
             assert!((d - d.transpose()).abs().max() < 1e-12 * d.abs().max());
+        }
+    }
+}
+
+#[test]
+fn stress_alone_is_bitwise_the_stress_of_the_tangent_path() {
+    for (name, m, fib) in materials() {
+        for f in deformations() {
+            let c = f.transpose() * f;
+            assert_eq!(
+                m.isochoric_stress(&c, &fib),
+                m.isochoric(&c, &fib).0,
+                "{name}"
+            );
         }
     }
 }

@@ -9,7 +9,7 @@
 use super::scatter::ElementScatter;
 use super::sink::{Kin, Sink};
 use super::AssemblyError;
-use crate::element::mean_dilatation::{evaluate_into, ElementInput, ElementResponse};
+use crate::element::mean_dilatation::{evaluate_into, ElementInput, ElementResponse, Outputs};
 use crate::model::{Model, State};
 use nalgebra::Vector3;
 use std::sync::Mutex;
@@ -19,7 +19,7 @@ fn evaluate_range(
     state: &State,
     first: usize,
     out: &mut [ElementResponse],
-    tangent: bool,
+    outputs: Outputs,
 ) -> Result<(), AssemblyError> {
     for (k, response) in out.iter_mut().enumerate() {
         let e = first + k;
@@ -34,7 +34,7 @@ fn evaluate_range(
             fibres: &el.fibres,
             treatment: model.volumetric,
         };
-        evaluate_into(&input, tangent, response)?;
+        evaluate_into(&input, outputs, response)?;
     }
     Ok(())
 }
@@ -45,7 +45,7 @@ const BATCH_SEQUENTIAL: usize = 32;
 /// Elements per evaluation batch and thread on several threads (fewer thread start-ups).
 const BATCH_PER_THREAD: usize = 384;
 
-/// Adds every element's energy, internal force and tangent, evaluating on `threads` threads
+/// Adds every element's internal force, and with the tangent its tangent and energy, evaluating on `threads` threads
 /// into `buffers` (kept for the next call). Elements are taken in batches: the threads
 /// evaluate one batch in parallel, then it is scattered in element order.
 pub fn assemble(
@@ -57,6 +57,11 @@ pub fn assemble(
     scatter: Option<&ElementScatter>,
 ) -> Result<(), AssemblyError> {
     let tangent = sink.wants_tangent();
+    // A residual-only assembly (most of a Newton solve) needs neither ℂ nor the energy.
+    let outputs = Outputs {
+        tangent,
+        energy: tangent,
+    };
     let n = model.elements.len();
     let threads = threads.clamp(1, 16).min(n.max(1));
     let batch = match threads {
@@ -69,13 +74,15 @@ pub fn assemble(
     let mut kins = [Kin::Ground; 8];
     for first in (0..n).step_by(batch) {
         let out = &mut buffers[..batch.min(n - first)];
-        evaluate_batch(model, state, first, out, tangent, threads)?;
+        evaluate_batch(model, state, first, out, outputs, threads)?;
         for (k, r) in out.iter().enumerate() {
             let e = first + k;
             for (i, &a) in model.elements[e].nodes.iter().enumerate() {
                 kins[i] = Kin::of_node(model, state, a);
             }
-            sink.add_energy(r.energy);
+            if tangent {
+                sink.add_energy(r.energy);
+            }
             // The stiffness is exactly symmetric, so its column-major storage is also row-major.
             let k = tangent.then(|| r.stiffness.as_slice());
             let positions = scatter.map(|s| s.element(e));
@@ -98,11 +105,11 @@ fn evaluate_batch(
     state: &State,
     first: usize,
     out: &mut [ElementResponse],
-    tangent: bool,
+    outputs: Outputs,
     threads: usize,
 ) -> Result<(), AssemblyError> {
     if threads <= 1 {
-        return evaluate_range(model, state, first, out, tangent);
+        return evaluate_range(model, state, first, out, outputs);
     }
     let work = Mutex::new(out.chunks_mut(CHUNK).enumerate());
     // Returns the first error met, with the first element of its chunk.
@@ -116,7 +123,7 @@ fn evaluate_batch(
                 return Ok(());
             };
             let start = first + c * CHUNK;
-            evaluate_range(model, state, start, part, tangent).map_err(|e| (start, e))?;
+            evaluate_range(model, state, start, part, outputs).map_err(|e| (start, e))?;
         }
     };
     let results: Vec<Result<(), (usize, AssemblyError)>> = std::thread::scope(|scope| {

@@ -64,7 +64,8 @@ pub struct Assembly {
     pub values: Vec<f64>,
     /// `−K_fp Δq_p` for the shifts of the request.
     pub predictor: Vec<f64>,
-    /// Total potential energy (N·mm) of the conservative parts.
+    /// Total potential energy (N·mm) of the conservative parts; the strain energy of the
+    /// elements is included only in an assembly with the tangent.
     pub energy: f64,
 }
 

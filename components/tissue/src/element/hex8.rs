@@ -3,6 +3,7 @@
 //! Node numbering follows Abaqus C3D8 / VTK_HEXAHEDRON: nodes 0–3 on the face ζ = −1
 //! counter-clockwise seen from +ζ, nodes 4–7 above them on ζ = +1.
 
+use super::gauss::CUBE_2X2X2;
 use nalgebra::Vector3;
 
 /// Reference coordinates (ξ, η, ζ) of the eight nodes.
@@ -43,15 +44,38 @@ pub struct Hex8 {
 
 /// Shape function derivatives `∂N_a/∂(ξ, η, ζ)` at a reference point.
 pub fn shape_derivatives(p: &[f64; 3]) -> [Vector3<f64>; 8] {
-    let mut d = [Vector3::zeros(); 8];
-    for (a, c) in CORNERS.iter().enumerate() {
+    derivatives_at(p).map(Vector3::from)
+}
+
+/// As [`shape_derivatives`], as arrays and at compile time.
+const fn derivatives_at(p: &[f64; 3]) -> [[f64; 3]; 8] {
+    let mut d = [[0.0; 3]; 8];
+    let mut a = 0;
+    while a < 8 {
+        let c = CORNERS[a];
         let fx = 1.0 + c[0] * p[0];
         let fy = 1.0 + c[1] * p[1];
         let fz = 1.0 + c[2] * p[2];
-        d[a] = Vector3::new(c[0] * fy * fz, c[1] * fx * fz, c[2] * fx * fy) * 0.125;
+        d[a] = [
+            c[0] * fy * fz * 0.125,
+            c[1] * fx * fz * 0.125,
+            c[2] * fx * fy * 0.125,
+        ];
+        a += 1;
     }
     d
 }
+
+/// `∂N_a/∂(ξ, η, ζ)` at the eight points of [`CUBE_2X2X2`], `[point][node]`.
+pub const CUBE_2X2X2_DERIVATIVES: [[[f64; 3]; 8]; 8] = {
+    let mut d = [[[0.0; 3]; 8]; 8];
+    let mut g = 0;
+    while g < 8 {
+        d[g] = derivatives_at(&CUBE_2X2X2[g]);
+        g += 1;
+    }
+    d
+};
 
 /// Shape function values `N_a` at a reference point.
 pub fn shape(p: &[f64; 3]) -> [f64; 8] {

@@ -19,8 +19,7 @@
 //! - tangent: isochoric material + geometric `∫ (Bᵀ ℂ_iso B + (∇₀N_aᵀ S_iso ∇₀N_b) I) dV`,
 //!   plus `p ∫ J (∇N_a ⊗ ∇N_b − ∇N_b ⊗ ∇N_a) dV + (U''(J̄)/V) g_a ⊗ g_b`, `g_a = ∫ J ∇N_a dV`.
 
-use super::gauss::CUBE_2X2X2;
-use super::hex8::shape_derivatives;
+use super::hex8::CUBE_2X2X2_DERIVATIVES;
 use super::tangent::{add_gauss_point, add_outer_upper, mirror_lower, GaussTerms};
 use crate::material::Hyperelastic;
 use nalgebra::{Matrix3, Matrix6, SMatrix, SVector, Vector3};
@@ -105,8 +104,8 @@ fn reference_gradients(
     x0: &[Vector3<f64>; 8],
 ) -> Result<[GaussGradients; 8], ElementError> {
     let mut out = [([Vector3::zeros(); 8], 0.0); 8];
-    for (g, p) in CUBE_2X2X2.iter().enumerate() {
-        let dn = shape_derivatives(p);
+    for (g, dn) in CUBE_2X2X2_DERIVATIVES.iter().enumerate() {
+        let dn = dn.map(Vector3::from);
         let mut jac = Matrix3::zeros();
         for a in 0..8 {
             jac += x0[a] * dn[a].transpose();
@@ -123,6 +122,24 @@ fn reference_gradients(
         out[g] = (grads, det);
     }
     Ok(out)
+}
+
+/// Cofactor matrix `cof F = J F⁻ᵀ = ∂J/∂F` and `J = det F`.
+fn cofactor(f: &Matrix3<f64>) -> (Matrix3<f64>, f64) {
+    let m = |r: usize, c: usize| f[(r, c)];
+    let cof = Matrix3::new(
+        m(1, 1) * m(2, 2) - m(1, 2) * m(2, 1),
+        m(1, 2) * m(2, 0) - m(1, 0) * m(2, 2),
+        m(1, 0) * m(2, 1) - m(1, 1) * m(2, 0),
+        m(0, 2) * m(2, 1) - m(0, 1) * m(2, 2),
+        m(0, 0) * m(2, 2) - m(0, 2) * m(2, 0),
+        m(0, 1) * m(2, 0) - m(0, 0) * m(2, 1),
+        m(0, 1) * m(1, 2) - m(0, 2) * m(1, 1),
+        m(0, 2) * m(1, 0) - m(0, 0) * m(1, 2),
+        m(0, 0) * m(1, 1) - m(0, 1) * m(1, 0),
+    );
+    let j = m(0, 0) * cof[(0, 0)] + m(0, 1) * cof[(0, 1)] + m(0, 2) * cof[(0, 2)];
+    (cof, j)
 }
 
 /// Evaluates energy, internal force and (if `with_tangent`) the consistent tangent.
@@ -147,7 +164,11 @@ pub fn evaluate(
         fibres,
         treatment,
     };
-    evaluate_into(&input, with_tangent, &mut out)?;
+    let outputs = Outputs {
+        tangent: with_tangent,
+        energy: true,
+    };
+    evaluate_into(&input, outputs, &mut out)?;
     Ok(out)
 }
 
@@ -181,11 +202,23 @@ pub struct ElementInput<'a> {
     pub treatment: VolumetricTreatment,
 }
 
+/// What [`evaluate_into`] computes besides the internal force (always computed, by the same
+/// operations whatever is asked, so a residual-only evaluation gives the same bits).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct Outputs {
+    /// The consistent tangent (needs the material elasticity tensor at every point).
+    pub tangent: bool,
+    /// The strain energy.
+    pub energy: bool,
+}
+
 /// As [`evaluate`], writing into `out` (no allocation). The stiffness is zeroed and filled
-/// only when `with_tangent` is set; otherwise it keeps whatever it held.
+/// only when `outputs.tangent` is set, the energy only when `outputs.energy` is (otherwise
+/// they keep whatever they held). Without the tangent the material is asked for its stress
+/// alone ([`Hyperelastic::isochoric_stress`]).
 pub fn evaluate_into(
     input: &ElementInput<'_>,
-    with_tangent: bool,
+    outputs: Outputs,
     out: &mut ElementResponse,
 ) -> Result<(), ElementError> {
     let ElementInput {
@@ -197,116 +230,138 @@ pub fn evaluate_into(
         treatment,
     } = *input;
     let gauss = reference_gradients(element, x0)?;
-    let force = &mut out.force;
-    let stiffness = &mut out.stiffness;
-    force.fill(0.0);
-    if with_tangent {
-        stiffness.fill(0.0);
-    }
     let mut energy = 0.0;
     let mut volume = 0.0;
     let mut current_volume = 0.0;
-    // Per Gauss point: F, J, spatial gradients; S and ℂ.
-    let mut kin = [(Matrix3::zeros(), 0.0, [Vector3::zeros(); 8]); 8];
-    let mut stress = [(Matrix3::zeros(), Matrix6::zeros()); 8];
-    let mut inverse_t = [Matrix3::zeros(); 8];
+    // Per Gauss point: F, cof F = J F⁻ᵀ, J, S_iso and (with the tangent) ℂ_iso.
+    let mut kin = [(Matrix3::zeros(), Matrix3::zeros(), 0.0); 8];
+    let mut stress = [Matrix3::zeros(); 8];
+    let mut elasticity = [Matrix6::zeros(); 8];
     for (g, (grads, dv)) in gauss.iter().enumerate() {
         let mut f = Matrix3::zeros();
         for a in 0..8 {
             f += x[a] * grads[a].transpose();
         }
-        let j = f.determinant();
-        let f_inv_t = match f.try_inverse() {
-            Some(inv) if j > 0.0 && j.is_finite() => inv.transpose(),
-            _ => return Err(ElementError::Inverted { element, j }),
-        };
-        let mut spatial = [Vector3::zeros(); 8];
-        for a in 0..8 {
-            spatial[a] = f_inv_t * grads[a];
+        let (cof, j) = cofactor(&f);
+        if !(j > 0.0 && j.is_finite()) {
+            return Err(ElementError::Inverted { element, j });
         }
         volume += dv;
         current_volume += j * dv;
-
         // Isochoric part, total Lagrangian.
         let c = f.transpose() * f;
-        let (s, d) = material.isochoric(&c, fibres);
-        energy += (material.energy(&c, fibres) - material.volumetric(j).0) * dv;
-        let fs = f * s * *dv;
-        for a in 0..8 {
-            let fa = fs * grads[a];
-            for i in 0..3 {
-                force[3 * a + i] += fa[i];
-            }
+        stress[g] = if outputs.tangent {
+            let (s, d) = material.isochoric(&c, fibres);
+            elasticity[g] = d;
+            s
+        } else {
+            material.isochoric_stress(&c, fibres)
+        };
+        if outputs.energy {
+            energy += (material.energy(&c, fibres) - material.volumetric(j).0) * dv;
         }
-        kin[g] = (f, j, spatial);
-        inverse_t[g] = f_inv_t;
-        stress[g] = (s, d);
+        kin[g] = (f, cof, j);
     }
     let j_bar = current_volume / volume;
     if j_bar <= 0.0 || !j_bar.is_finite() {
         return Err(ElementError::Inverted { element, j: j_bar });
     }
-    // Volumetric part: energy, force, and the weights of the volumetric tangent terms.
-    let mut weights = [(0.0, 0.0); 8];
+    // The pressure U' (MPa) and U'' at every point: those of J̄, or of the point's J.
+    let mut pressure = [(0.0, 0.0); 8];
     match treatment {
         VolumetricTreatment::MeanDilatation => {
             let (u, du, ddu) = material.volumetric(j_bar);
             energy += u * volume;
-            let mut g_vec = [Vector3::zeros(); 8];
-            for (g, (_, f_j, spatial)) in kin.iter().enumerate() {
-                let dv = gauss[g].1;
-                for a in 0..8 {
-                    g_vec[a] += spatial[a] * (f_j * dv);
-                }
-                weights[g] = (du * f_j * dv, du * f_j * dv);
-            }
-            for a in 0..8 {
-                let fa = g_vec[a] * du;
-                for i in 0..3 {
-                    force[3 * a + i] += fa[i];
-                }
-            }
-            if with_tangent {
-                add_outer_upper(stiffness, &g_vec, ddu / volume);
-            }
+            pressure = [(du, ddu); 8];
         }
         VolumetricTreatment::FullIntegration => {
-            for (g, (_, f_j, spatial)) in kin.iter().enumerate() {
-                let dv = gauss[g].1;
-                let (u, du, ddu) = material.volumetric(*f_j);
-                energy += u * dv;
-                let w = f_j * du * dv;
-                for a in 0..8 {
-                    let fa = spatial[a] * w;
-                    for i in 0..3 {
-                        force[3 * a + i] += fa[i];
-                    }
-                }
-                weights[g] = (w + ddu * f_j * f_j * dv, w);
+            for (g, (_, _, j)) in kin.iter().enumerate() {
+                let (u, du, ddu) = material.volumetric(*j);
+                energy += u * gauss[g].1;
+                pressure[g] = (du, ddu);
             }
         }
     }
-    if with_tangent {
-        for (g, (f, _, _)) in kin.iter().enumerate() {
-            let (s, d) = &stress[g];
-            let terms = GaussTerms {
-                f,
-                f_inv_t: &inverse_t[g],
-                grads: &gauss[g].0,
-                s,
-                d,
-                dv: gauss[g].1,
-                w_ab: weights[g].0,
-                w_ba: weights[g].1,
-            };
-            add_gauss_point(stiffness, &terms);
+    // f_a = Σ_g (F S_iso + U' cof F) ∇₀N_a dV: the first Piola–Kirchhoff stress of the point.
+    let force = &mut out.force;
+    force.fill(0.0);
+    for (g, (grads, dv)) in gauss.iter().enumerate() {
+        let (f, cof, _) = &kin[g];
+        let piola = (f * stress[g] + cof * pressure[g].0) * *dv;
+        for a in 0..8 {
+            let fa = piola * grads[a];
+            for i in 0..3 {
+                force[3 * a + i] += fa[i];
+            }
         }
-        mirror_lower(stiffness);
     }
-    out.energy = energy;
+    if outputs.tangent {
+        add_tangent(
+            &mut out.stiffness,
+            treatment,
+            &gauss,
+            &kin,
+            &stress,
+            &elasticity,
+            &pressure,
+            volume,
+        );
+    }
+    if outputs.energy {
+        out.energy = energy;
+    }
     out.j_bar = j_bar;
     out.volume = volume;
     Ok(())
+}
+
+/// Zeroes `k` and fills it with the consistent tangent (N/mm) from the per-point
+/// quantities of [`evaluate_into`].
+#[allow(clippy::too_many_arguments)]
+fn add_tangent(
+    k: &mut ElementMatrix,
+    treatment: VolumetricTreatment,
+    gauss: &[GaussGradients; 8],
+    kin: &[(Matrix3<f64>, Matrix3<f64>, f64); 8],
+    stress: &[Matrix3<f64>; 8],
+    elasticity: &[Matrix6<f64>; 8],
+    pressure: &[(f64, f64); 8],
+    volume: f64,
+) {
+    k.fill(0.0);
+    // Weights of the volumetric terms w_ab ∇N_a ⊗ ∇N_b − w_ba ∇N_b ⊗ ∇N_a per point.
+    let mut weights = [(0.0, 0.0); 8];
+    for (g, ((_, _, j), &(du, ddu))) in kin.iter().zip(pressure).enumerate() {
+        let w = du * j * gauss[g].1;
+        weights[g] = match treatment {
+            VolumetricTreatment::MeanDilatation => (w, w),
+            VolumetricTreatment::FullIntegration => (w + ddu * j * j * gauss[g].1, w),
+        };
+    }
+    if treatment == VolumetricTreatment::MeanDilatation {
+        // (U''(J̄)/V) g_a ⊗ g_b, g_a = ∫ J ∇N_a dV = Σ_g cof F ∇₀N_a dV.
+        let mut g_vec = [Vector3::zeros(); 8];
+        for ((grads, dv), (_, cof, _)) in gauss.iter().zip(kin) {
+            for a in 0..8 {
+                g_vec[a] += cof * grads[a] * *dv;
+            }
+        }
+        add_outer_upper(k, &g_vec, pressure[0].1 / volume);
+    }
+    for (g, (f, cof, j)) in kin.iter().enumerate() {
+        let terms = GaussTerms {
+            f,
+            f_inv_t: &(cof / *j),
+            grads: &gauss[g].0,
+            s: &stress[g],
+            d: &elasticity[g],
+            dv: gauss[g].1,
+            w_ab: weights[g].0,
+            w_ba: weights[g].1,
+        };
+        add_gauss_point(k, &terms);
+    }
+    mirror_lower(k);
 }
 
 /// Gauss-point deformation gradients and Cauchy stresses of an element (for output), using
@@ -342,7 +397,7 @@ pub fn gauss_point_states(
         .map(|f| {
             let j = f.determinant();
             let c = f.transpose() * f;
-            let (s_iso, _) = material.isochoric(&c, fibres);
+            let s_iso = material.isochoric_stress(&c, fibres);
             let p = match treatment {
                 VolumetricTreatment::MeanDilatation => material.volumetric(j_bar).1,
                 VolumetricTreatment::FullIntegration => material.volumetric(j).1,

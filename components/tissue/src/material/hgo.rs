@@ -12,7 +12,7 @@
 //! `c = 2 C10`, `K = 2/D`.
 
 use super::error::{non_negative, positive, MaterialError};
-use super::split::{isochoric_from_fictitious, isochoric_invariants};
+use super::split::Isochoric;
 use super::Hyperelastic;
 use nalgebra::{Matrix3, Matrix6, Vector3};
 
@@ -131,14 +131,20 @@ impl Hgo {
     }
 }
 
-impl Hyperelastic for Hgo {
-    fn isochoric(&self, c: &Matrix3<f64>, fibres: &[Vector3<f64>]) -> (Matrix3<f64>, Matrix6<f64>) {
+impl Hgo {
+    /// The fictitious stress `S̄ = 2 ∂W̄/∂C̄` (MPa) at `k.c_bar`; calls `rank_one(w, H)` for
+    /// every part `w H ⊗ H` of `4 ∂²W̄/∂C̄∂C̄` (one per stretched fibre family, Ē_α > 0).
+    /// The stress and the tangent both come from here, so they cannot drift apart.
+    fn fictitious(
+        &self,
+        k: &Isochoric,
+        fibres: &[Vector3<f64>],
+        mut rank_one: impl FnMut(f64, &Matrix3<f64>),
+    ) -> Matrix3<f64> {
         let p = &self.params;
-        let (_, c_bar, i1) = isochoric_invariants(c);
         let mut s_bar = Matrix3::identity() * (2.0 * p.c10);
-        let mut rank_one = Vec::with_capacity(fibres.len());
         for a0 in fibres {
-            let e = self.fibre_strain(&c_bar, i1, a0);
+            let e = self.fibre_strain(&k.c_bar, k.i1, a0);
             if e <= 0.0 {
                 continue;
             }
@@ -148,9 +154,24 @@ impl Hyperelastic for Hgo {
                                                              // H = ∂Ē/∂C̄ = κ I + (1 − 3κ) a0⊗a0
             let h = Matrix3::identity() * p.kappa + (a0 * a0.transpose()) * (1.0 - 3.0 * p.kappa);
             s_bar += h * (2.0 * d1);
-            rank_one.push((4.0 * d2, h));
+            rank_one(4.0 * d2, &h);
         }
-        isochoric_from_fictitious(c, &s_bar, &rank_one)
+        s_bar
+    }
+}
+
+impl Hyperelastic for Hgo {
+    fn isochoric(&self, c: &Matrix3<f64>, fibres: &[Vector3<f64>]) -> (Matrix3<f64>, Matrix6<f64>) {
+        let k = Isochoric::new(c);
+        let mut d = Matrix6::zeros();
+        let s_bar = self.fictitious(&k, fibres, |w, h| k.add_rank_one(&mut d, w, h));
+        let s = k.stress(&s_bar);
+        (s, k.tangent(d, &s_bar, &s))
+    }
+
+    fn isochoric_stress(&self, c: &Matrix3<f64>, fibres: &[Vector3<f64>]) -> Matrix3<f64> {
+        let k = Isochoric::new(c);
+        k.stress(&self.fictitious(&k, fibres, |_, _| {}))
     }
 
     fn volumetric(&self, j: f64) -> (f64, f64, f64) {
@@ -172,10 +193,10 @@ impl Hyperelastic for Hgo {
 
     fn energy(&self, c: &Matrix3<f64>, fibres: &[Vector3<f64>]) -> f64 {
         let p = &self.params;
-        let (j, c_bar, i1) = isochoric_invariants(c);
-        let mut w = p.c10 * (i1 - 3.0) + self.volumetric(j).0;
+        let k = Isochoric::new(c);
+        let mut w = p.c10 * (k.i1 - 3.0) + self.volumetric(k.j).0;
         for a0 in fibres {
-            let e = self.fibre_strain(&c_bar, i1, a0).max(0.0);
+            let e = self.fibre_strain(&k.c_bar, k.i1, a0).max(0.0);
             w += p.k1 / (2.0 * p.k2) * ((p.k2 * e * e).exp() - 1.0);
         }
         w

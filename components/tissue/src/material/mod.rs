@@ -35,6 +35,9 @@ pub trait Hyperelastic: Send + Sync {
     /// directions a0 (reference frame, may be empty), return the isochoric second Piola–Kirchhoff
     /// stress S_iso (3x3 symmetric) and the material tangent C_iso = 2 dS_iso/dC (6x6 Voigt, symmetric).
     fn isochoric(&self, c: &Matrix3<f64>, fibres: &[Vector3<f64>]) -> (Matrix3<f64>, Matrix6<f64>);
+    /// The isochoric stress S_iso alone (MPa, reference frame): the first result of
+    /// [`Hyperelastic::isochoric`], by the same formulas (bit-identical), without the tangent.
+    fn isochoric_stress(&self, c: &Matrix3<f64>, fibres: &[Vector3<f64>]) -> Matrix3<f64>;
     /// Volumetric energy U(J) and its first two derivatives (U, U', U'').
     fn volumetric(&self, j: f64) -> (f64, f64, f64);
     /// Strain energy per reference volume, for tests and line search.

@@ -6,7 +6,7 @@
 //! Abaqus/CalculiX volumetric law (not the HGO one), so the same `.inp` gives the same answer.
 
 use super::error::{positive, MaterialError};
-use super::split::{isochoric_from_fictitious, isochoric_invariants};
+use super::split::Isochoric;
 use super::Hyperelastic;
 use nalgebra::{Matrix3, Matrix6, Vector3};
 
@@ -52,6 +52,11 @@ impl NeoHookean {
     pub fn bulk_modulus(&self) -> f64 {
         2.0 / self.d1
     }
+
+    /// The fictitious stress `S̄ = 2 ∂W̄/∂C̄ = 2 C10 I` (MPa); `∂²W̄/∂C̄∂C̄ = 0`.
+    fn fictitious(&self) -> Matrix3<f64> {
+        Matrix3::identity() * (2.0 * self.c10)
+    }
 }
 
 impl Hyperelastic for NeoHookean {
@@ -60,9 +65,14 @@ impl Hyperelastic for NeoHookean {
         c: &Matrix3<f64>,
         _fibres: &[Vector3<f64>],
     ) -> (Matrix3<f64>, Matrix6<f64>) {
-        // S̄ = 2 ∂W̄/∂C̄ = 2 C10 I; second derivative zero.
-        let s_bar = Matrix3::identity() * (2.0 * self.c10);
-        isochoric_from_fictitious(c, &s_bar, &[])
+        let k = Isochoric::new(c);
+        let s_bar = self.fictitious();
+        let s = k.stress(&s_bar);
+        (s, k.tangent(Matrix6::zeros(), &s_bar, &s))
+    }
+
+    fn isochoric_stress(&self, c: &Matrix3<f64>, _fibres: &[Vector3<f64>]) -> Matrix3<f64> {
+        Isochoric::new(c).stress(&self.fictitious())
     }
 
     fn volumetric(&self, j: f64) -> (f64, f64, f64) {
@@ -77,7 +87,7 @@ impl Hyperelastic for NeoHookean {
     }
 
     fn energy(&self, c: &Matrix3<f64>, _fibres: &[Vector3<f64>]) -> f64 {
-        let (j, _, i1) = isochoric_invariants(c);
-        self.c10 * (i1 - 3.0) + self.volumetric(j).0
+        let k = Isochoric::new(c);
+        self.c10 * (k.i1 - 3.0) + self.volumetric(k.j).0
     }
 }

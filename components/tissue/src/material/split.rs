@@ -8,37 +8,81 @@
 //!
 //! The laws here have `4 ∂²W̄/∂C̄∂C̄ = Σ_k w_k H_k ⊗ H_k` (a sum of rank-one terms), for which
 //! `ℙ:(H⊗H):ℙᵀ = DEV(H) ⊗ DEV(H)`; this avoids 4th-order tensor products.
+//!
+//! [`Isochoric`] holds what the stress and the tangent share (J, J^{-2/3}, C̄, Ī1, C⁻¹), so that
+//! a law computes its stress alone ([`Isochoric::stress`]) or stress and tangent
+//! ([`Isochoric::tangent`]) by the same formulas.
 
-use super::voigt::{odot, outer, symmetrize};
+use super::voigt::{odot, outer, symmetrize, to_voigt};
 use nalgebra::{Matrix3, Matrix6};
 
-/// Isochoric stress and tangent from the fictitious quantities.
-///
-/// * `c` — right Cauchy–Green tensor (reference frame, det C > 0).
-/// * `s_bar` — fictitious stress `S̄ = 2 ∂W̄/∂C̄` evaluated at `C̄`.
-/// * `rank_one` — terms `(w_k, H_k)` with `4 ∂²W̄/∂C̄∂C̄ = Σ w_k H_k⊗H_k`.
-///
-/// Returns `(S_iso, ℂ_iso)` (MPa; ℂ in Voigt, see [`super::voigt`]).
-pub fn isochoric_from_fictitious(
-    c: &Matrix3<f64>,
-    s_bar: &Matrix3<f64>,
-    rank_one: &[(f64, Matrix3<f64>)],
-) -> (Matrix3<f64>, Matrix6<f64>) {
-    let det_c = c.determinant();
-    // A singular C (J = 0) has no admissible stress: propagate NaN so the caller detects it.
-    let c_inv = c.try_inverse().unwrap_or_else(|| Matrix3::repeat(f64::NAN));
-    let j23 = 1.0 / det_c.cbrt(); // J^{-2/3} = (det C)^{-1/3}
-    let dev = |a: &Matrix3<f64>| a - c_inv * (a.dot(c) / 3.0);
-    let s_iso = dev(s_bar) * j23;
-    let mut d = Matrix6::zeros();
-    for (w, h) in rank_one {
-        let dh = dev(h);
-        d += outer(&dh, &dh) * (w * j23 * j23);
+/// The kinematic quantities of the split for one right Cauchy–Green tensor C (reference frame).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Isochoric {
+    /// The right Cauchy–Green tensor C.
+    pub c: Matrix3<f64>,
+    /// `J = sqrt(det C)`.
+    pub j: f64,
+    /// `J^{-2/3} = (det C)^{-1/3}`.
+    pub j23: f64,
+    /// `C̄ = J^{-2/3} C`.
+    pub c_bar: Matrix3<f64>,
+    /// `Ī1 = tr C̄`.
+    pub i1: f64,
+    /// `C⁻¹`; NaN for a singular C (J = 0 has no admissible stress, the caller detects it).
+    pub c_inv: Matrix3<f64>,
+}
+
+impl Isochoric {
+    /// The quantities of `c` (det C > 0 expected).
+    pub fn new(c: &Matrix3<f64>) -> Self {
+        let det_c = c.determinant().max(0.0);
+        // The one cube root of the point (libm's cbrt is a visible cost of the assembly).
+        let root = det_c.cbrt();
+        let c_bar = c / root;
+        let c_inv = c.try_inverse().unwrap_or_else(|| Matrix3::repeat(f64::NAN));
+        Self {
+            c: *c,
+            j: det_c.sqrt(),
+            j23: 1.0 / root,
+            c_bar,
+            i1: c_bar.trace(),
+            c_inv,
+        }
     }
-    let p_tilde = odot(&c_inv, &c_inv) - outer(&c_inv, &c_inv) / 3.0;
-    d += p_tilde * (2.0 / 3.0 * j23 * s_bar.dot(c));
-    d -= (outer(&c_inv, &s_iso) + outer(&s_iso, &c_inv)) * (2.0 / 3.0);
-    (s_iso, symmetrize(&d))
+
+    /// `DEV(A) = A − ⅓ (A:C) C⁻¹`.
+    pub fn dev(&self, a: &Matrix3<f64>) -> Matrix3<f64> {
+        a - self.c_inv * (a.dot(&self.c) / 3.0)
+    }
+
+    /// `S_iso = J^{-2/3} DEV(S̄)` (MPa) for the fictitious stress `s_bar = S̄`.
+    pub fn stress(&self, s_bar: &Matrix3<f64>) -> Matrix3<f64> {
+        self.dev(s_bar) * self.j23
+    }
+
+    /// Adds `J^{-4/3} w DEV(H) ⊗ DEV(H)` (the term `ℙ:ℂ̄:ℙᵀ` of one rank-one part
+    /// `w H ⊗ H` of `4 ∂²W̄/∂C̄∂C̄`) to `d` (Voigt, MPa).
+    pub fn add_rank_one(&self, d: &mut Matrix6<f64>, w: f64, h: &Matrix3<f64>) {
+        let dh = to_voigt(&self.dev(h));
+        *d += dh * dh.transpose() * (w * self.j23 * self.j23);
+    }
+
+    /// `ℂ_iso` (Voigt, MPa) from `d`, the sum of the rank-one parts
+    /// ([`Isochoric::add_rank_one`]), the fictitious stress `s_bar` and `s_iso` =
+    /// [`Isochoric::stress`]`(s_bar)`.
+    pub fn tangent(
+        &self,
+        mut d: Matrix6<f64>,
+        s_bar: &Matrix3<f64>,
+        s_iso: &Matrix3<f64>,
+    ) -> Matrix6<f64> {
+        let c_inv = &self.c_inv;
+        let p_tilde = odot(c_inv, c_inv) - outer(c_inv, c_inv) / 3.0;
+        d += p_tilde * (2.0 / 3.0 * self.j23 * s_bar.dot(&self.c));
+        d -= (outer(c_inv, s_iso) + outer(s_iso, c_inv)) * (2.0 / 3.0);
+        symmetrize(&d)
+    }
 }
 
 /// Volumetric stress and tangent `(S_vol, ℂ_vol)` for `J = sqrt(det C)` and the derivatives
@@ -54,13 +98,4 @@ pub fn volumetric_stress_tangent(
     let s = c_inv * (j * du);
     let d = outer(&c_inv, &c_inv) * (j * du + j * j * ddu) - odot(&c_inv, &c_inv) * (2.0 * j * du);
     (s, symmetrize(&d))
-}
-
-/// Isochoric invariants: returns `(J, C̄, Ī1)` for a right Cauchy–Green tensor `c`.
-pub fn isochoric_invariants(c: &Matrix3<f64>) -> (f64, Matrix3<f64>, f64) {
-    let det_c = c.determinant().max(0.0);
-    let j = det_c.sqrt();
-    let c_bar = c / det_c.cbrt();
-    let i1 = c_bar.trace();
-    (j, c_bar, i1)
 }
