@@ -20,7 +20,7 @@
 //!   plus `p ∫ J (∇N_a ⊗ ∇N_b − ∇N_b ⊗ ∇N_a) dV + (U''(J̄)/V) g_a ⊗ g_b`, `g_a = ∫ J ∇N_a dV`.
 
 use super::hex8::CUBE_2X2X2_DERIVATIVES;
-use super::tangent::{add_gauss_point, add_outer_upper, mirror_lower, GaussTerms};
+use super::tangent::{GaussTerms, TangentBlocks};
 use crate::material::Hyperelastic;
 use nalgebra::{Matrix3, Matrix6, SMatrix, SVector, Vector3};
 
@@ -315,7 +315,7 @@ pub fn evaluate_into(
     Ok(())
 }
 
-/// Zeroes `k` and fills it with the consistent tangent (N/mm) from the per-point
+/// Fills `k` (every entry) with the consistent tangent (N/mm) from the per-point
 /// quantities of [`evaluate_into`].
 #[allow(clippy::too_many_arguments)]
 fn add_tangent(
@@ -328,7 +328,7 @@ fn add_tangent(
     pressure: &[(f64, f64); 8],
     volume: f64,
 ) {
-    k.fill(0.0);
+    let mut blocks = TangentBlocks::new();
     // Weights of the volumetric terms w_ab ∇N_a ⊗ ∇N_b − w_ba ∇N_b ⊗ ∇N_a per point.
     let mut weights = [(0.0, 0.0); 8];
     for (g, ((_, _, j), &(du, ddu))) in kin.iter().zip(pressure).enumerate() {
@@ -346,7 +346,7 @@ fn add_tangent(
                 g_vec[a] += cof * grads[a] * *dv;
             }
         }
-        add_outer_upper(k, &g_vec, pressure[0].1 / volume);
+        blocks.add_outer(&g_vec, pressure[0].1 / volume);
     }
     for (g, (f, cof, j)) in kin.iter().enumerate() {
         let terms = GaussTerms {
@@ -359,9 +359,9 @@ fn add_tangent(
             w_ab: weights[g].0,
             w_ba: weights[g].1,
         };
-        add_gauss_point(k, &terms);
+        blocks.add_gauss_point(&terms);
     }
-    mirror_lower(k);
+    blocks.write(k);
 }
 
 /// Gauss-point deformation gradients and Cauchy stresses of an element (for output), using

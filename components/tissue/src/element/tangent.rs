@@ -1,4 +1,4 @@
-//! Block-wise accumulation of the hexahedron tangent (N/mm).
+//! Accumulation of the hexahedron tangent (N/mm) by displacement-component blocks.
 //!
 //! At a Gauss point every term of the tangent has the form
 //! `K_ab,ik = Σ_JL ∇₀N_a,J 𝔸_iJkL ∇₀N_b,L dV`, with the first elasticity tensor of the
@@ -7,19 +7,25 @@
 //! `𝔸_iJkL = F_iI ℂ_IJKL F_kK + δ_ik S_JL + w_ab F⁻¹_Ji F⁻¹_Lk − w_ba F⁻¹_Li F⁻¹_Jk`
 //!
 //! (material, geometric, and the volumetric terms `w_ab ∇N_a ⊗ ∇N_b − w_ba ∇N_b ⊗ ∇N_a`, since
-//! `∇N_a = F⁻ᵀ ∇₀N_a`). 𝔸 is formed once per point as a 9 × 9 matrix; then
-//! `W_a = Σ_J ∇₀N_a,J 𝔸_iJ··` (3 × 9) per node and `K_ab = W_a · ∇₀N_b` per block. Only the
-//! blocks `a ≤ b` of the symmetric 24 × 24 tangent are built; [`mirror_lower`] copies them to
-//! the lower triangle. All quantities are fixed-size nalgebra types, so nothing is allocated.
+//! `∇N_a = F⁻ᵀ ∇₀N_a`). For a pair of displacement components (i, k) the 8 × 8 node block is
+//! `K⁽ⁱᵏ⁾ = G 𝔸⁽ⁱᵏ⁾ Gᵀ`, with `G` the 8 × 3 matrix of the `∇₀N_a` and `𝔸⁽ⁱᵏ⁾_JL = 𝔸_iJkL`:
+//! two small dense products over columns of 8 nodes, which the compiler vectorises. 𝔸 has
+//! the major symmetry `𝔸_iJkL = 𝔸_kLiJ`, so `K⁽ᵏⁱ⁾ = K⁽ⁱᵏ⁾ᵀ` and only the six pairs i ≤ k are
+//! formed; [`TangentBlocks::write`] lays them out as the exactly symmetric 24 × 24 matrix
+//! (node-major, 3 components per node). All quantities are fixed-size arrays, so nothing is
+//! allocated.
 
 use super::mean_dilatation::ElementMatrix;
-use nalgebra::{Matrix3, Matrix6, SMatrix, Vector3};
-
-/// 9 × 9 matrix over index pairs `(i, J) ↦ 3i + J` (spatial, material).
-type Tensor4 = SMatrix<f64, 9, 9>;
+use nalgebra::{Matrix3, Matrix6, Vector3};
 
 /// Voigt index of the symmetric pair (I, J), order xx, yy, zz, xy, yz, xz.
 const VOIGT: [[usize; 3]; 3] = [[0, 3, 5], [3, 1, 4], [5, 4, 2]];
+
+/// The component pairs (i, k), i ≤ k, of the blocks.
+const PAIRS: [(usize, usize); 6] = [(0, 0), (1, 1), (2, 2), (0, 1), (1, 2), (0, 2)];
+
+/// Eight node values of one column (a vector over the nodes of the element).
+type Nodal = [f64; 8];
 
 /// The terms of one Gauss point of weight `dv` (mm³).
 pub struct GaussTerms<'a> {
@@ -41,17 +47,33 @@ pub struct GaussTerms<'a> {
     pub w_ba: f64,
 }
 
-/// `𝔸 dV` (N·mm) of the module documentation.
-fn elasticity(t: &GaussTerms<'_>) -> Tensor4 {
+/// The six blocks `K⁽ⁱᵏ⁾` (i ≤ k, order of [`PAIRS`]), each stored by columns: `[b][a]`.
+pub struct TangentBlocks {
+    blocks: [[Nodal; 8]; 6],
+}
+
+impl Default for TangentBlocks {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+/// The columns `∇₀N_·,J` (J = 0, 1, 2) of `G`.
+fn columns(v: &[Vector3<f64>; 8]) -> [Nodal; 3] {
+    std::array::from_fn(|j| std::array::from_fn(|a| v[a][j]))
+}
+
+/// `𝔸⁽ⁱᵏ⁾ dV` (N·mm, 3 × 3 over J, L) for the six pairs of [`PAIRS`].
+fn elasticity_blocks(t: &GaussTerms<'_>) -> [[[f64; 3]; 3]; 6] {
     let f = t.f;
-    // q[(3i + J), (3K + L)] = Σ_I F_iI ℂ_IJKL.
-    let mut q = Tensor4::zeros();
-    for i in 0..3 {
-        for jj in 0..3 {
-            for kk in 0..3 {
-                for ll in 0..3 {
+    // q[i][J][(K, L)] = Σ_I F_iI ℂ_IJKL.
+    let mut q = [[[[0.0; 3]; 3]; 3]; 3];
+    for (i, qi) in q.iter_mut().enumerate() {
+        for (jj, qij) in qi.iter_mut().enumerate() {
+            for (kk, qijk) in qij.iter_mut().enumerate() {
+                for (ll, v) in qijk.iter_mut().enumerate() {
                     let col = VOIGT[kk][ll];
-                    q[(3 * i + jj, 3 * kk + ll)] = f[(i, 0)] * t.d[(VOIGT[0][jj], col)]
+                    *v = f[(i, 0)] * t.d[(VOIGT[0][jj], col)]
                         + f[(i, 1)] * t.d[(VOIGT[1][jj], col)]
                         + f[(i, 2)] * t.d[(VOIGT[2][jj], col)];
                 }
@@ -59,78 +81,77 @@ fn elasticity(t: &GaussTerms<'_>) -> Tensor4 {
         }
     }
     let fit = t.f_inv_t;
-    let mut a = Tensor4::zeros();
-    for k in 0..3 {
-        for ll in 0..3 {
-            let c = 3 * k + ll;
-            for i in 0..3 {
-                for jj in 0..3 {
-                    let r = 3 * i + jj;
-                    let mut v = q[(r, ll)] * f[(k, 0)]
-                        + q[(r, 3 + ll)] * f[(k, 1)]
-                        + q[(r, 6 + ll)] * f[(k, 2)];
-                    if i == k {
-                        v += t.s[(jj, ll)];
+    PAIRS.map(|(i, k)| {
+        let mut a = [[0.0; 3]; 3];
+        for (jj, row) in a.iter_mut().enumerate() {
+            for (ll, v) in row.iter_mut().enumerate() {
+                let qij = &q[i][jj];
+                let mut m =
+                    qij[0][ll] * f[(k, 0)] + qij[1][ll] * f[(k, 1)] + qij[2][ll] * f[(k, 2)];
+                if i == k {
+                    m += t.s[(jj, ll)];
+                }
+                *v = m * t.dv + t.w_ab * fit[(i, jj)] * fit[(k, ll)]
+                    - t.w_ba * fit[(i, ll)] * fit[(k, jj)];
+            }
+        }
+        a
+    })
+}
+
+impl TangentBlocks {
+    /// Zero blocks.
+    pub fn new() -> Self {
+        Self {
+            blocks: [[[0.0; 8]; 8]; 6],
+        }
+    }
+
+    /// Adds `G 𝔸⁽ⁱᵏ⁾ Gᵀ` of one Gauss point to every block.
+    pub fn add_gauss_point(&mut self, t: &GaussTerms<'_>) {
+        let g = columns(t.grads);
+        for (block, a4) in self.blocks.iter_mut().zip(elasticity_blocks(t)) {
+            // h[L] = Σ_J G[·, J] 𝔸_JL (8 × 3).
+            let h: [Nodal; 3] = std::array::from_fn(|ll| {
+                std::array::from_fn(|a| {
+                    g[0][a] * a4[0][ll] + g[1][a] * a4[1][ll] + g[2][a] * a4[2][ll]
+                })
+            });
+            // K[·, b] += Σ_L h[L] G[b, L].
+            for (b, column) in block.iter_mut().enumerate() {
+                let (g0, g1, g2) = (g[0][b], g[1][b], g[2][b]);
+                for (a, v) in column.iter_mut().enumerate() {
+                    *v += h[0][a] * g0 + h[1][a] * g1 + h[2][a] * g2;
+                }
+            }
+        }
+    }
+
+    /// Adds `w g_a ⊗ g_b` (the mean-dilatation term, `w = U''/V` in MPa/mm³, `g_a` in mm²).
+    pub fn add_outer(&mut self, g: &[Vector3<f64>; 8], w: f64) {
+        let g = columns(g);
+        for (block, (i, k)) in self.blocks.iter_mut().zip(PAIRS) {
+            for (b, column) in block.iter_mut().enumerate() {
+                let gb = w * g[k][b];
+                for (a, v) in column.iter_mut().enumerate() {
+                    *v += g[i][a] * gb;
+                }
+            }
+        }
+    }
+
+    /// Writes the blocks into `k` (every entry), exactly symmetric: the diagonal blocks
+    /// `K⁽ⁱⁱ⁾` (symmetric up to round-off) from their upper triangle.
+    pub fn write(&self, k: &mut ElementMatrix) {
+        for (block, (i, kk)) in self.blocks.iter().zip(PAIRS) {
+            for (b, column) in block.iter().enumerate() {
+                for (a, &v) in column.iter().enumerate() {
+                    if i == kk && a > b {
+                        continue;
                     }
-                    a[(r, c)] = v * t.dv + t.w_ab * fit[(i, jj)] * fit[(k, ll)]
-                        - t.w_ba * fit[(i, ll)] * fit[(k, jj)];
+                    k[(3 * a + i, 3 * b + kk)] = v;
+                    k[(3 * b + kk, 3 * a + i)] = v;
                 }
-            }
-        }
-    }
-    a
-}
-
-/// Adds `∫ ∇₀N_a 𝔸 ∇₀N_b dV` of one Gauss point to the upper blocks `a ≤ b` of `k`.
-pub fn add_gauss_point(k: &mut ElementMatrix, t: &GaussTerms<'_>) {
-    let a4 = elasticity(t);
-    for (a, na) in t.grads.iter().enumerate() {
-        // W_a[i, (k, L)] = Σ_J N_a,J 𝔸[(i, J), (k, L)].
-        let mut w = SMatrix::<f64, 3, 9>::zeros();
-        for i in 0..3 {
-            for c in 0..9 {
-                w[(i, c)] = na[0] * a4[(3 * i, c)]
-                    + na[1] * a4[(3 * i + 1, c)]
-                    + na[2] * a4[(3 * i + 2, c)];
-            }
-        }
-        for (bn, nb) in t.grads.iter().enumerate().skip(a) {
-            let mut kab = Matrix3::zeros();
-            for i in 0..3 {
-                for kk in 0..3 {
-                    kab[(i, kk)] = w[(i, 3 * kk)] * nb[0]
-                        + w[(i, 3 * kk + 1)] * nb[1]
-                        + w[(i, 3 * kk + 2)] * nb[2];
-                }
-            }
-            let mut view = k.fixed_view_mut::<3, 3>(3 * a, 3 * bn);
-            view += kab;
-        }
-    }
-}
-
-/// Adds `w g_a ⊗ g_b` to the upper blocks `a ≤ b` (the mean-dilatation term, `w = U''/V`).
-pub fn add_outer_upper(k: &mut ElementMatrix, g: &[Vector3<f64>; 8], w: f64) {
-    for a in 0..8 {
-        let ga = g[a] * w;
-        for (bn, gb) in g.iter().enumerate().skip(a) {
-            let mut view = k.fixed_view_mut::<3, 3>(3 * a, 3 * bn);
-            view += ga * gb.transpose();
-        }
-    }
-}
-
-/// Copies the upper blocks `a < b` to the lower ones (`K_ba = K_abᵀ`) and symmetrises the
-/// diagonal blocks, so that `k` is exactly symmetric.
-pub fn mirror_lower(k: &mut ElementMatrix) {
-    for c in 0..24 {
-        for r in (c + 1)..24 {
-            if r / 3 == c / 3 {
-                let m = 0.5 * (k[(r, c)] + k[(c, r)]);
-                k[(r, c)] = m;
-                k[(c, r)] = m;
-            } else {
-                k[(r, c)] = k[(c, r)];
             }
         }
     }
