@@ -1,9 +1,11 @@
 //! The coupled sit-to-stand study, timed:
 //!
-//! - `trial RUNS`: one whole coupled trial (the quick scenario, AB1 T1, `msk.lumbar` →
-//!   `tissue.lumbar`, coarse mesh, 100 points) with both components in-process and both in
-//!   separate processes, alternating, RUNS of each; wall time (resolve, spawn, initialize,
-//!   step, record) best and median, and the ratio of the medians;
+//! - `trial RUNS [warm]`: one whole coupled trial (the quick scenario, AB1 T1, `msk.lumbar`
+//!   → `tissue.lumbar`, coarse mesh, 100 points) with both components in-process and both
+//!   in separate processes, alternating, RUNS of each; wall time (resolve, spawn,
+//!   initialize, step, record) best and median, CPU time of master and hosts (user +
+//!   system), the ratios of the medians and the median of the pairwise ratios. With `warm`
+//!   each mode's system is resolved once and its hosts serve all runs (as in a study);
 //! - `study MESH JOBS`: every trial of `scenarios/sit-to-stand.xml` at `MESH` (`coarse` |
 //!   `full`), both components in separate processes as shipped, JOBS trials at a time; the
 //!   wall time, and the time the trials spent in the MSK component, in the FE component
@@ -12,7 +14,8 @@
 //!
 //! ```sh
 //! cargo build --release -p spine-master --bins --examples
-//! target/release/examples/study_bench trial 5
+//! target/release/examples/study_bench trial 9
+//! target/release/examples/study_bench trial 9 warm
 //! target/release/examples/study_bench study coarse 2
 //! ```
 //! (`spine host` is found one folder up from the example; set SPINE_HOST otherwise.)
@@ -82,53 +85,118 @@ fn best_median(mut t: Vec<f64>) -> (f64, f64) {
     (t[0], t[t.len() / 2])
 }
 
-fn trial_bench(runs: usize) {
-    let mut inproc = scenario("sit-to-stand-quick.xml");
-    let mut separate = inproc.clone();
-    for c in &mut inproc.components {
-        c.process = Process::InProcess;
-    }
-    for c in &mut separate.components {
-        c.process = Process::Separate;
-    }
-    let study = inproc.study.clone().unwrap();
-    let (p, t) = (&study.participants[0], &study.participants[0].trials[0]);
-    let mut times = [Vec::new(), Vec::new()];
-    let mut splits = [Split::default(); 2];
-    for _ in 0..runs {
-        for (k, sc) in [&inproc, &separate].into_iter().enumerate() {
-            let t0 = Instant::now();
-            // resolving is part of the run: it finds the host program
-            let system = System::resolve(sc).unwrap_or_else(|e| panic!("{e}"));
-            let (_, s) = one_trial(sc, &system, p, t, &out_dir("trial"));
-            times[k].push(t0.elapsed().as_secs_f64());
-            splits[k].msk += s.msk;
-            splits[k].fe += s.fe;
-            splits[k].coupling += s.coupling;
+/// CPU time (user + system, s) of this process and of its children, live or waited for
+/// (Linux /proc, in clock ticks of USER_HZ = 100 per s): the work of master and hosts,
+/// whatever else the machine runs.
+fn cpu_seconds() -> f64 {
+    // fields after "pid (comm)": 12..=15 are utime stime cutime cstime
+    let ticks = |stat: &str, fields: std::ops::RangeInclusive<usize>| -> u64 {
+        let rest = stat.rfind(')').map_or("", |i| &stat[i + 1..]);
+        let f: Vec<&str> = rest.split_whitespace().collect();
+        fields.filter_map(|k| f.get(k)?.parse::<u64>().ok()).sum()
+    };
+    let me = std::process::id().to_string();
+    let own = std::fs::read_to_string("/proc/self/stat").unwrap_or_default();
+    let mut total = ticks(&own, 11..=14);
+    for e in std::fs::read_dir("/proc").into_iter().flatten().flatten() {
+        let Ok(stat) = std::fs::read_to_string(e.path().join("stat")) else {
+            continue;
+        };
+        let rest = stat.rfind(')').map_or("", |i| &stat[i + 1..]);
+        if rest.split_whitespace().nth(1) == Some(me.as_str()) {
+            total += ticks(&stat, 11..=12);
         }
     }
+    total as f64 / 100.0
+}
+
+/// One measured run of a mode: wall time, CPU time of master and hosts, split.
+struct Sample {
+    wall: f64,
+    cpu: f64,
+    split: Split,
+}
+
+/// The quick scenario's trial (AB1 T1) with every component in-process or separate.
+fn quick(process: Process) -> (Scenario, Participant, Trial) {
+    let mut sc = scenario("sit-to-stand-quick.xml");
+    for c in &mut sc.components {
+        c.process = process;
+    }
+    let study = sc.study.clone().unwrap();
+    let p = study.participants[0].clone();
+    let t = p.trials[0].clone();
+    (sc, p, t)
+}
+
+/// `trial RUNS`: each run resolves its scenario (finding the host program) and starts its
+/// hosts. `trial RUNS warm`: each mode's system is resolved once and its hosts serve every
+/// run, as a study's trials are served (the first run starts them).
+fn trial_bench(runs: usize, warm: bool) {
+    let modes = [Process::InProcess, Process::Separate].map(quick);
+    let resolve = |sc: &Scenario| System::resolve(sc).unwrap_or_else(|e| panic!("{e}"));
+    let kept: Vec<System> = if warm {
+        modes.iter().map(|(sc, _, _)| resolve(sc)).collect()
+    } else {
+        Vec::new()
+    };
+    let mut samples: [Vec<Sample>; 2] = [Vec::new(), Vec::new()];
+    for _ in 0..runs {
+        for (k, (sc, p, t)) in modes.iter().enumerate() {
+            let (c0, t0) = (cpu_seconds(), Instant::now());
+            let fresh = (!warm).then(|| resolve(sc));
+            let system = fresh.as_ref().unwrap_or_else(|| &kept[k]);
+            let (_, split) = one_trial(sc, system, p, t, &out_dir("trial"));
+            // the hosts exit and are waited for when the system goes
+            drop(fresh);
+            samples[k].push(Sample {
+                wall: t0.elapsed().as_secs_f64(),
+                cpu: cpu_seconds() - c0,
+                split,
+            });
+        }
+    }
+    drop(kept);
     let _ = std::fs::remove_dir_all(out_dir("trial"));
     println!(
-        "whole coupled trial (AB1 T1, coarse mesh, 100 points), {runs} runs each, alternating, s"
+        "whole coupled trial (AB1 T1, coarse mesh, 100 points), {runs} runs each, alternating, {}, s",
+        if warm { "hosts kept across runs" } else { "hosts started per run" }
     );
     println!(
-        "{:<22} {:>8} {:>8} {:>12} {:>12} {:>12}",
-        "", "best", "median", "MSK/run", "FE/run", "coupling/run"
+        "{:<22} {:>8} {:>8} {:>9} {:>9} {:>9} {:>11}",
+        "", "best", "median", "CPU med", "MSK med", "FE med", "coupl. med"
     );
-    let [(b0, m0), (b1, m1)] = times.map(best_median);
-    for (label, (b, m), s) in [
-        ("in-process", (b0, m0), splits[0]),
-        ("separate (blocking)", (b1, m1), splits[1]),
-    ] {
-        let per = |d: Duration| d.as_secs_f64() / runs as f64;
+    let median = |v: Vec<f64>| best_median(v).1;
+    let mut med = [(0.0, 0.0); 2];
+    for (k, label) in ["in-process", "separate (blocking)"].iter().enumerate() {
+        let s = &samples[k];
+        let (best, wall) = best_median(s.iter().map(|x| x.wall).collect());
+        let cpu = median(s.iter().map(|x| x.cpu).collect());
+        let part = |f: &dyn Fn(&Split) -> Duration| {
+            median(s.iter().map(|x| f(&x.split).as_secs_f64()).collect())
+        };
         println!(
-            "{label:<22} {b:>8.3} {m:>8.3} {:>12.3} {:>12.3} {:>12.4}",
-            per(s.msk),
-            per(s.fe),
-            per(s.coupling)
+            "{label:<22} {best:>8.3} {wall:>8.3} {cpu:>9.3} {:>9.3} {:>9.3} {:>11.4}",
+            part(&|x| x.msk),
+            part(&|x| x.fe),
+            part(&|x| x.coupling)
         );
+        med[k] = (wall, cpu);
     }
-    println!("separate / in-process, medians: ×{:.3}", m1 / m0);
+    println!(
+        "separate / in-process, medians: wall ×{:.3}, CPU ×{:.3}",
+        med[1].0 / med[0].0,
+        med[1].1 / med[0].1
+    );
+    let ratios: Vec<f64> = samples[1]
+        .iter()
+        .zip(&samples[0])
+        .map(|(b, a)| b.wall / a.wall)
+        .collect();
+    println!(
+        "median of the {runs} pairwise wall ratios: ×{:.3}",
+        median(ratios)
+    );
 }
 
 fn study_bench(mesh: &str, jobs: usize) {
@@ -195,11 +263,14 @@ fn study_bench(mesh: &str, jobs: usize) {
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
     match args.first().map(String::as_str) {
-        Some("trial") => trial_bench(args.get(1).map_or(5, |s| s.parse().expect("RUNS"))),
+        Some("trial") => trial_bench(
+            args.get(1).map_or(5, |s| s.parse().expect("RUNS")),
+            args.get(2).is_some_and(|s| s == "warm"),
+        ),
         Some("study") => study_bench(
             args.get(1).map_or("coarse", String::as_str),
             args.get(2).map_or(2, |s| s.parse().expect("JOBS")),
         ),
-        _ => eprintln!("usage: study_bench trial [RUNS] | study [coarse|full] [JOBS]"),
+        _ => eprintln!("usage: study_bench trial [RUNS] [warm] | study [coarse|full] [JOBS]"),
     }
 }

@@ -340,7 +340,10 @@ fn drive(
     let (t0, h) = (experiment.start, experiment.step);
     let stop = t0 + n_steps as f64 * h;
 
-    // Instantiate and initialize.
+    // Instantiate and initialize; hosts of separate processes start side by side first.
+    for pc in &system.components {
+        pc.source.prepare();
+    }
     for (i, pc) in system.components.iter().enumerate() {
         let clock = Instant::now();
         running.counters.components.push(ComponentCounters {

@@ -39,7 +39,7 @@ pub fn spawned(
         settings(spec),
     )
     .map_err(|e| ScenarioError::at(&spec.at, format!("component '{}': {e}", spec.id)))?;
-    Ok(Arc::new(source))
+    Ok(Arc::new(source.for_component(&spec.id)))
 }
 
 /// `host="SERVICE"`: the host started by hand at that service, which must serve what the

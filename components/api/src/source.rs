@@ -19,6 +19,11 @@ pub trait ComponentSource: Send + Sync {
 
     /// `fmi2Instantiate`
     fn instantiate(&self, args: &InstantiateArgs) -> Fmi2Result<Box<dyn Component>>;
+
+    /// An instance will be asked for soon: a source may start slow work that does not
+    /// depend on the instance now (a host process), so that it overlaps the master's own
+    /// set-up. Errors show at [`ComponentSource::instantiate`]. Default: nothing.
+    fn prepare(&self) {}
 }
 
 /// A component type compiled into the program, with its description made once.

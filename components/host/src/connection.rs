@@ -3,7 +3,7 @@
 //! and a liveness check of the host while waiting.
 
 use crate::endpoint::{ClientPorts, Domain, Endpoint, Open, Services};
-use crate::protocol::{CallHeader, ReplyHeader};
+use crate::protocol::{Call, CallHeader, ReplyHeader};
 use iceoryx2::node::Node;
 use iceoryx2::port::listener::ListenerWaitError;
 use iceoryx2::prelude::{ipc_threadsafe, SignalHandlingMode};
@@ -137,6 +137,8 @@ pub struct Connection {
     peer: Peer,
     settings: ProcessSettings,
     endpoint: Endpoint,
+    /// The host announced that it serves.
+    ready: bool,
     /// The last reply's words.
     pub reply: Vec<u64>,
     /// Round trips made so far.
@@ -151,6 +153,19 @@ impl Connection {
     /// Spawns `program` serving at a fresh `endpoint`, with `source_args` naming what it
     /// serves, and waits until it announces it is ready.
     pub fn spawn(
+        program: &HostCommand,
+        source_args: &[String],
+        endpoint: Endpoint,
+        settings: &ProcessSettings,
+    ) -> Result<Connection, Fmi2Error> {
+        let mut c = Self::start(program, source_args, endpoint, settings)?;
+        c.wait_ready()?;
+        Ok(c)
+    }
+
+    /// Spawns `program` serving at a fresh `endpoint` and returns at once: the host starts
+    /// while the master goes on; [`Connection::wait_ready`] before the first call.
+    pub fn start(
         program: &HostCommand,
         source_args: &[String],
         endpoint: Endpoint,
@@ -181,39 +196,46 @@ impl Connection {
         let child = cmd
             .spawn()
             .map_err(|e| Fmi2Error::fatal(format!("cannot start {program}: {e}")))?;
-        let mut c = Connection {
+        Ok(Connection {
             node,
             services,
             ports,
             peer: Peer::Child(child),
             settings: settings.clone(),
             endpoint,
+            ready: false,
             reply: Vec::new(),
             round_trips: 0,
-        };
+        })
+    }
+
+    /// Waits until a started host announces that it serves (at once when it did).
+    pub fn wait_ready(&mut self) -> Result<(), Fmi2Error> {
         let started = Instant::now();
-        loop {
-            let n = match c
+        while !self.ready {
+            let n = match self
                 .ports
                 .listener
-                .timed_wait(|_| {}, c.settings.liveness_check)
+                .timed_wait(|_| {}, self.settings.liveness_check)
             {
                 Err(ListenerWaitError::InterruptSignal) => 0,
                 r => r.map_err(|e| transport("waiting for the host to start", e))?,
             };
             if n > 0 {
-                return Ok(c);
+                self.ready = true;
+                break;
             }
-            c.check_alive()?;
-            if started.elapsed() > c.settings.startup_timeout {
-                c.kill();
+            self.check_alive()?;
+            if started.elapsed() > self.settings.startup_timeout {
+                self.kill();
                 return Err(Fmi2Error::fatal(format!(
                     "the host did not start serving \"{}\" within {} s",
-                    c.endpoint.base,
-                    c.settings.startup_timeout.as_secs_f64()
+                    self.endpoint.base,
+                    self.settings.startup_timeout.as_secs_f64()
                 )));
             }
         }
+        Ok(())
     }
 
     /// Connects to a host started by hand at `endpoint`.
@@ -233,6 +255,7 @@ impl Connection {
             peer: Peer::Attached,
             settings: settings.clone(),
             endpoint,
+            ready: true,
             reply: Vec::new(),
             round_trips: 0,
         })
@@ -244,6 +267,11 @@ impl Connection {
             Peer::Child(c) => format!("host process {} at \"{}\"", c.id(), self.endpoint.base),
             Peer::Attached => format!("host at \"{}\"", self.endpoint.base),
         }
+    }
+
+    /// Whether the host still runs (a dead one's leftovers are cleaned up).
+    pub fn is_alive(&mut self) -> bool {
+        self.check_alive().is_ok()
     }
 
     /// Err when the host is gone (and then its leftovers are cleaned up).
@@ -334,9 +362,20 @@ impl Connection {
         }
     }
 
-    /// After `fmi2FreeInstance` was answered: a spawned host exits by itself; wait for it
+    /// Tells a spawned host that it is needed no more and waits for it to exit.
+    pub fn exit(&mut self) {
+        let header = CallHeader {
+            call: Call::Exit as u32,
+            ..Default::default()
+        };
+        if self.wait_ready().is_ok() && self.call(&header, &[]).is_ok() {
+            self.close();
+        }
+    }
+
+    /// After [`Call::Exit`] was answered: a spawned host exits by itself; wait for it
     /// briefly (it takes a few ms), then stop it.
-    pub fn close(&mut self) {
+    fn close(&mut self) {
         if let Peer::Child(child) = &mut self.peer {
             let until = Instant::now() + Duration::from_millis(500);
             while Instant::now() < until {

@@ -7,12 +7,14 @@
 //! - [`connection`]: the master's end of one host (spawn or attach, handshake, round trips
 //!   with timeout and liveness checks);
 //! - [`proxy`]: [`RemoteComponent`], the [`spine_api::Component`] the master steps;
-//! - [`source`]: [`RemoteSource`], the [`spine_api::ComponentSource`] that makes them.
+//! - [`source`]: [`RemoteSource`], the [`spine_api::ComponentSource`] that makes them;
+//! - [`pool`]: a source's spawned hosts that serve no instance now, reused for its next.
 //!
 //! The physics crates know nothing of this; see `docs/process.md`.
 
 pub mod connection;
 pub mod endpoint;
+pub mod pool;
 pub mod protocol;
 pub mod proxy;
 pub mod server;

@@ -48,8 +48,11 @@ pub enum Call {
     Terminate = 12,
     /// `fmi2Reset`
     Reset = 13,
-    /// `fmi2FreeInstance`: the host drops the instance (a spawned host then exits).
+    /// `fmi2FreeInstance`: the host drops the instance (a spawned host then waits for the
+    /// next `fmi2Instantiate` of its master, or [`Call::Exit`]).
     Free = 14,
+    /// Not FMI: the master needs this spawned host no more; it answers, then exits.
+    Exit = 15,
 }
 
 impl Call {
@@ -70,6 +73,7 @@ impl Call {
             12 => Terminate,
             13 => Reset,
             14 => Free,
+            15 => Exit,
             _ => return None,
         })
     }
@@ -92,6 +96,7 @@ impl Call {
             Terminate => "fmi2Terminate",
             Reset => "fmi2Reset",
             Free => "fmi2FreeInstance",
+            Exit => "exit",
         }
     }
 }
@@ -215,7 +220,7 @@ mod tests {
         for x in [f64::MIN_POSITIVE, -0.0, 0.1, f64::MAX, f64::NAN, 5e-324] {
             assert_eq!(f64::from_bits(x.to_bits()).to_bits(), x.to_bits());
         }
-        for c in 1..=14 {
+        for c in 1..=15 {
             assert_eq!(Call::from_code(c).map(|k| k as u32), Some(c));
         }
         assert_eq!(Call::from_code(0), None);

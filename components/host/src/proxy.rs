@@ -7,7 +7,7 @@
 //! lists, learned as it asks) come back with the reply, so the `fmi2Get…` calls that follow
 //! are answered locally. Any other get is a round trip of its own, and is learned.
 
-use crate::connection::Connection;
+use crate::pool::Lease;
 use crate::protocol::*;
 use spine_api::{Component, Fmi2Error, Fmi2Result, ModelDescription, Status};
 
@@ -29,7 +29,7 @@ const BOOLEAN: usize = 2;
 /// A component instance in another process.
 pub struct RemoteComponent {
     description: ModelDescription,
-    conn: Connection,
+    conn: Lease,
     /// Pending sets per base type: value references and values as words.
     set_vrs: [Vec<u32>; 3],
     set_words: [Vec<u64>; 3],
@@ -56,7 +56,7 @@ enum Gets<'a> {
 
 impl RemoteComponent {
     /// Wraps a connection whose host already instantiated the component.
-    pub fn new(description: ModelDescription, conn: Connection) -> Self {
+    pub fn new(description: ModelDescription, conn: Lease) -> Self {
         Self {
             description,
             conn,
@@ -206,7 +206,8 @@ impl RemoteComponent {
         Ok(())
     }
 
-    /// `fmi2FreeInstance`: the host drops the instance (a spawned host exits).
+    /// `fmi2FreeInstance`: the host drops the instance (a spawned host goes back to its
+    /// source's pool when this proxy is dropped).
     pub fn free(&mut self) {
         if self.freed {
             return;
@@ -218,7 +219,7 @@ impl RemoteComponent {
                 ..Default::default()
             };
             if self.request(header, Gets::None, &[], &[]).is_ok() {
-                self.conn.close();
+                self.conn.give_back();
             }
         }
     }

@@ -12,8 +12,9 @@ use std::time::Duration;
 #[derive(Debug, Clone)]
 pub struct ServeSettings {
     pub domain: Domain,
-    /// Serve one master and exit when it frees the instance or disconnects (a spawned host);
-    /// otherwise serve masters one after the other until terminated (a host started by hand).
+    /// Serve one master (its instances one after the other) and exit when it says so
+    /// ([`Call::Exit`]) or disconnects (a spawned host); otherwise serve masters one after
+    /// the other until terminated (a host started by hand).
     pub once: bool,
     /// Exit when this process is no longer the parent (the master that spawned us died).
     pub parent: Option<u32>,
@@ -128,16 +129,16 @@ fn alive(
     !(*had_client && clients == 0)
 }
 
-/// Answers every waiting request; true once an instance was freed.
+/// Answers every waiting request; true once the master said [`Call::Exit`].
 fn handle_all(host: &mut Host, ports: &ServerPorts) -> Result<bool, String> {
-    let mut freed = false;
+    let mut exit = false;
     while let Some(request) = ports
         .server
         .receive()
         .map_err(|e| format!("receiving a request: {e:?}"))?
     {
         let header = *request.user_header();
-        freed |= header.call == Call::Free as u32;
+        exit |= header.call == Call::Exit as u32;
         host.handle(&header, request.payload());
         let reply = &host.reply;
         let response = request
@@ -151,7 +152,7 @@ fn handle_all(host: &mut Host, ports: &ServerPorts) -> Result<bool, String> {
         drop(request);
         let _ = ports.notifier.notify();
     }
-    Ok(freed)
+    Ok(exit)
 }
 
 impl Host<'_> {
@@ -379,6 +380,8 @@ impl Host<'_> {
             Call::Terminate => self.instance()?.terminate()?,
             Call::Reset => self.instance()?.reset()?,
             Call::Free => self.instance = None,
+            // a host started by hand serves the next master; `serve` ends a spawned one
+            Call::Exit => self.instance = None,
         }
         Ok(Status::Ok)
     }

@@ -1,14 +1,17 @@
 //! [`RemoteSource`]: a [`ComponentSource`] whose instances each live in a host process,
-//! spawned per instance or started by hand and attached to by service name.
+//! spawned by this master (one host per instance alive at a time, reused for the next
+//! instance: see [`crate::pool`]) or started by hand and attached to by service name.
 
 use crate::connection::{locate_host, Connection, HostCommand, ProcessSettings};
 use crate::endpoint::Endpoint;
+use crate::pool::{HostPool, Lease};
 use crate::protocol::{unpack_bytes, Call, CallHeader, FLAG_LOGGING};
 use crate::proxy::RemoteComponent;
 use spine_api::{
     Component, ComponentSource, Fmi2Error, Fmi2Result, InstantiateArgs, ModelDescription,
 };
 use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::Arc;
 use std::time::{SystemTime, UNIX_EPOCH};
 
 /// How instances are reached.
@@ -21,6 +24,10 @@ enum Reach {
         source_args: Vec<String>,
         /// `spine/<pid>-<time>`: unique per source, so two runs never share a service.
         run: String,
+        /// What the service names call the hosts: `<run>/<label>-<k>` for the k-th.
+        label: String,
+        /// Hosts serving no instance now.
+        pool: Arc<HostPool>,
     },
     /// The host serving at this endpoint.
     Attach { endpoint: Endpoint },
@@ -33,7 +40,8 @@ pub struct RemoteSource {
     description: ModelDescription,
     reach: Reach,
     settings: ProcessSettings,
-    instances: AtomicU64,
+    /// Hosts started so far.
+    hosts: AtomicU64,
 }
 
 impl RemoteSource {
@@ -58,9 +66,11 @@ impl RemoteSource {
                 program,
                 source_args,
                 run: format!("spine/{}-{nanos:x}", std::process::id()),
+                label: "host".to_string(),
+                pool: Arc::default(),
             },
             settings,
-            instances: AtomicU64::new(0),
+            hosts: AtomicU64::new(0),
         })
     }
 
@@ -75,37 +85,70 @@ impl RemoteSource {
             description,
             reach: Reach::Attach { endpoint },
             settings,
-            instances: AtomicU64::new(0),
+            hosts: AtomicU64::new(0),
         })
     }
 
-    fn connect(&self, instance_name: &str) -> Fmi2Result<Connection> {
+    /// Names the hosts after the scenario component they serve (service
+    /// `spine/<pid>-<time>/<id>-<k>`; default `host`).
+    pub fn for_component(mut self, id: &str) -> Self {
+        if let Reach::Spawn { label, .. } = &mut self.reach {
+            *label = id.to_string();
+        }
+        self
+    }
+
+    /// Hosts this source spawned so far (a study's trials reuse them).
+    pub fn hosts_started(&self) -> u64 {
+        self.hosts.load(Ordering::Relaxed)
+    }
+
+    /// Starts a host at a fresh service, not waiting for it.
+    fn start(&self) -> Fmi2Result<Connection> {
+        let Reach::Spawn {
+            program,
+            source_args,
+            run,
+            label,
+            ..
+        } = &self.reach
+        else {
+            return Err(Fmi2Error::fatal("a host started by hand is not spawned"));
+        };
+        let k = self.hosts.fetch_add(1, Ordering::Relaxed);
+        let endpoint = Endpoint::new(format!("{run}/{label}-{k}"));
+        Connection::start(program, source_args, endpoint, &self.settings)
+    }
+
+    /// A host for one instance: an idle one of the pool, else a new one.
+    fn connect(&self) -> Fmi2Result<Lease> {
         match &self.reach {
-            Reach::Spawn {
-                program,
-                source_args,
-                run,
-            } => {
-                let k = self.instances.fetch_add(1, Ordering::Relaxed);
-                let endpoint = Endpoint::new(format!("{run}/{instance_name}-{k}"));
-                let mut conn = Connection::spawn(program, source_args, endpoint, &self.settings)?;
-                // A host program built from other sources (rebuilt while this master runs)
-                // may number the variables differently: refuse it rather than set the wrong
-                // ones. The GUID is derived from the variable set.
-                let served = describe(&mut conn).map_err(Fmi2Error::fatal)?;
-                if served.guid != self.description.guid {
-                    return Err(Fmi2Error::fatal(format!(
-                        "the host program {} serves a different '{}' than this master (model \
-                         description GUID {} there, {} here): it was built from other sources \
-                         (rebuild spine: cargo build --release -p spine-master --bins)",
-                        program, served.model_name, served.guid, self.description.guid
-                    )));
+            Reach::Spawn { program, pool, .. } => {
+                let (mut conn, checked) = match pool.take() {
+                    Some(idle) => idle,
+                    None => (self.start()?, false),
+                };
+                if !checked {
+                    conn.wait_ready()?;
+                    // A host program built from other sources (rebuilt while this master
+                    // runs) may number the variables differently: refuse it rather than set
+                    // the wrong ones. The GUID is derived from the variable set.
+                    let served = describe(&mut conn).map_err(Fmi2Error::fatal)?;
+                    if served.guid != self.description.guid {
+                        return Err(Fmi2Error::fatal(format!(
+                            "the host program {} serves a different '{}' than this master \
+                             (model description GUID {} there, {} here): it was built from \
+                             other sources (rebuild spine: cargo build --release -p \
+                             spine-master --bins)",
+                            program, served.model_name, served.guid, self.description.guid
+                        )));
+                    }
                 }
-                Ok(conn)
+                Ok(Lease::new(conn, Some(pool.clone())))
             }
-            Reach::Attach { endpoint } => {
-                Connection::attach(endpoint.clone(), &self.settings).map_err(Fmi2Error::fatal)
-            }
+            Reach::Attach { endpoint } => Connection::attach(endpoint.clone(), &self.settings)
+                .map(|c| Lease::new(c, None))
+                .map_err(Fmi2Error::fatal),
         }
     }
 }
@@ -134,12 +177,24 @@ impl ComponentSource for RemoteSource {
     fn instantiate(&self, args: &InstantiateArgs) -> Fmi2Result<Box<dyn Component>> {
         Ok(Box::new(self.instantiate_remote(args)?))
     }
+
+    /// Starts a spawned host now, unless one is idle, so that its start-up overlaps the
+    /// master's own set-up and the other hosts' (a failure shows at `fmi2Instantiate`).
+    fn prepare(&self) {
+        if let Reach::Spawn { pool, .. } = &self.reach {
+            if pool.is_empty() {
+                if let Ok(conn) = self.start() {
+                    pool.put(conn, false);
+                }
+            }
+        }
+    }
 }
 
 impl RemoteSource {
     /// `fmi2Instantiate` in a host, as the proxy type (its round trips can be counted).
     pub fn instantiate_remote(&self, args: &InstantiateArgs) -> Fmi2Result<RemoteComponent> {
-        let mut conn = self.connect(&args.instance_name)?;
+        let mut conn = self.connect()?;
         let mut bytes = args.instance_name.clone().into_bytes();
         bytes.push(0);
         if let Some(dir) = &args.resource_location {
