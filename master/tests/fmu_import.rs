@@ -90,42 +90,41 @@ fn a_scenario_runs_the_c_fmu_and_matches_the_analytic_solution() {
     assert!(r.iter().all(|row| row[2] == common::RATE));
 }
 
-#[test]
-fn an_fmu_error_mid_run_stops_cleanly_and_keeps_the_rows() {
+/// Runs the decay FMU over 0…1 s (step 0.1) with its parameter `name` = `value`, which makes
+/// it fail; asserts exit code 1 and returns stderr and the rows kept in
+/// `decay.incomplete.csv`.
+fn failing_run(name: &str, value: &str) -> (String, Vec<Vec<f64>>) {
     let (dir, _) = decay_fmu();
     let file = scenario(
         dir.path(),
-        r#"<parameter name="error_time" value="0.35"/>"#,
+        &format!(r#"<parameter name="{name}" value="{value}"/>"#),
         r#"start="0" stop="1" step="0.1""#,
     );
     let out = spine(&["run", "--quiet", &file]);
     let e = stderr(&out);
     assert_eq!(out.status.code(), Some(1), "{e}");
+    (e, rows(&dir.path().join("out/decay.incomplete.csv")))
+}
+
+#[test]
+fn an_fmu_error_mid_run_stops_cleanly_and_keeps_the_rows() {
+    let (e, r) = failing_run("error_time", "0.35");
     assert!(
         e.contains("component 'decay': fmi2DoStep at t = 0.4 s returned fmi2Error")
             && e.contains("error_time 0.35 s reached at t = 0.400 s"),
         "{e}"
     );
-    let r = rows(&dir.path().join("out/decay.incomplete.csv"));
     assert_eq!(r.len(), 5, "rows at 0, 0.1, …, 0.4 are kept");
 }
 
 #[test]
 fn an_fmu_that_terminates_with_discard_is_named_with_its_time() {
-    let (dir, _) = decay_fmu();
-    let file = scenario(
-        dir.path(),
-        r#"<parameter name="discard_time" value="0.75"/>"#,
-        r#"start="0" stop="1" step="0.1""#,
-    );
-    let out = spine(&["run", "--quiet", &file]);
-    let e = stderr(&out);
-    assert_eq!(out.status.code(), Some(1), "{e}");
+    let (e, r) = failing_run("discard_time", "0.75");
     assert!(
         e.contains("component 'decay': fmi2DoStep at t = 0.7000000000000001 s returned fmi2Discard: the FMU ended the simulation (fmi2Terminated) at its last successful time t = 0.7000000000000001 s"),
         "{e}"
     );
-    assert_eq!(rows(&dir.path().join("out/decay.incomplete.csv")).len(), 8);
+    assert_eq!(r.len(), 8);
 }
 
 #[test]

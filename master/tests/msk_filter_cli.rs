@@ -24,10 +24,15 @@ fn workspace() -> PathBuf {
 
 /// Runs `spine msk id` on the walk with `options`; returns the written table.
 fn msk_id(options: &[&str]) -> Table {
-    let root = workspace();
+    let walk = workspace().join("components/musculoskeletal/tests/reference/walk/motion.mot");
+    msk_id_of(&walk, options)
+}
+
+/// Runs `spine msk id` on the default model with `motion` and `options`; returns the written
+/// table.
+fn msk_id_of(motion: &Path, options: &[&str]) -> Table {
     let dir = tempfile::tempdir().expect("tempdir");
-    let model = root.join("scenarios/models/lumbar-full-body.osim");
-    let motion = root.join("components/musculoskeletal/tests/reference/walk/motion.mot");
+    let model = workspace().join("scenarios/models/lumbar-full-body.osim");
     let mut args = vec![
         "msk",
         "id",
@@ -141,30 +146,12 @@ fn filter_order_needs_the_butterworth_filter() {
 fn defaults_with_external_loads_equal_opensim_at_6_hz() {
     let root = workspace();
     let reference = root.join("components/musculoskeletal/tests/reference/lumbar-full-body");
+    let motion = reference.join("motion.mot");
+    let loads = reference.join("external_loads.xml");
     let run = |extra: &[&str]| {
-        let dir = tempfile::tempdir().expect("tempdir");
-        let model = root.join("scenarios/models/lumbar-full-body.osim");
-        let motion = reference.join("motion.mot");
-        let loads = reference.join("external_loads.xml");
-        let mut args = vec![
-            "msk",
-            "id",
-            model.to_str().expect("path"),
-            motion.to_str().expect("path"),
-            "--external-loads",
-            loads.to_str().expect("path"),
-            "--out",
-            dir.path().to_str().expect("path"),
-        ];
-        args.extend_from_slice(extra);
-        let out = spine(&args);
-        assert_eq!(
-            out.status.code(),
-            Some(0),
-            "{}",
-            String::from_utf8_lossy(&out.stderr)
-        );
-        Table::read(dir.path().join("motion_InverseDynamics.sto")).expect("written")
+        let mut options = vec!["--external-loads", loads.to_str().expect("path")];
+        options.extend_from_slice(extra);
+        msk_id_of(&motion, &options)
     };
     let opensim = Table::read(reference.join("inverse_dynamics_6hz.sto")).expect("reference");
     // achieved 6.9e-9 of peak (8-digit reference file)

@@ -5,11 +5,8 @@
 
 mod common;
 
-use common::{outcomes_scenario, OUTCOMES, TRIALS};
-use spine_master::registry::Registry;
-use spine_master::report::{write_report, Provenance, SECTIONS};
-use spine_master::study::{run_study, write_summaries, StudySeries, StudySettings, TrialStatus};
-use spine_master::System;
+use common::{outcomes_scenario, run_outcomes, OutcomesRun, TRIALS};
+use spine_master::report::SECTIONS;
 use statrs::distribution::{ContinuousCDF, StudentsT};
 
 const DEG: f64 = 180.0 / std::f64::consts::PI;
@@ -89,19 +86,8 @@ fn check(r: &Row, tta: &[f64], ab: &[f64], what: &str) {
 fn table2_and_the_report_hold_the_values_computed_by_hand() {
     let dir = tempfile::tempdir().unwrap();
     let scenario = outcomes_scenario(dir.path());
-    let system = System::resolve_with(&scenario, &Registry::builtin().with(OUTCOMES)).unwrap();
     let out = dir.path().join("out");
-    let settings = StudySettings {
-        jobs: 2,
-        force: false,
-    };
-    let outcomes = run_study(&scenario, &system, &out, &settings, &|_| {});
-    assert!(
-        outcomes.iter().all(|o| o.status == TrialStatus::Done),
-        "{outcomes:?}"
-    );
-    let series = StudySeries::read_study(&outcomes, scenario.study.as_ref()).unwrap();
-    let files = write_summaries(&series, &out).unwrap();
+    let OutcomesRun { files, html, .. } = run_outcomes(&scenario, &out);
     assert_eq!(files.tables.len(), 2);
     let csv = std::fs::read_to_string(out.join("table2.csv")).unwrap();
     assert_eq!(csv.lines().count(), 1 + 26, "header and the seed's 26 rows");
@@ -218,20 +204,12 @@ fn table2_and_the_report_hold_the_values_computed_by_hand() {
     check(&r, &tta, &ab, "L4-L5 lateral bending MIN");
 
     // the report: every section, every figure, the values by hand
-    let provenance = Provenance {
-        scenario: scenario.file.clone(),
-        inputs: Vec::new(),
-    };
-    let html = std::fs::read_to_string(
-        write_report(&scenario.name, &provenance, &outcomes, &series, &out).unwrap(),
-    )
-    .unwrap();
     for (id, _) in SECTIONS {
         assert!(html.contains(&format!("<h2 id=\"{id}\">")), "section {id}");
     }
     assert!(!html.contains("class=\"missing\""), "nothing is missing");
-    // Figs. 6 (3), 7 (6), net loads (2), 8 (9), 10 (3), 11 (3)
-    assert_eq!(html.matches("<figure><svg").count(), 26);
+    // Figs. 6 (3), 7 (6), net loads (2), 8 (9), 10 (3), 11 (3), connector moments (4)
+    assert_eq!(html.matches("<figure><svg").count(), 30);
     // A1 T1: FX RMS = 0.5 %BW × RMS(k/99) = 0.5·√(99·100·199/6/100)/99
     let fx = 0.5 * (99.0f64 * 100.0 * 199.0 / 6.0 / 100.0).sqrt() / 99.0;
     assert_eq!(format!("{fx:.4}"), "0.2894");
@@ -261,9 +239,9 @@ fn table2_and_the_report_hold_the_values_computed_by_hand() {
         "<title>FE: {}</title>",
         format_label((1.375 + 2.0) / 2.0)
     )));
-    // Fig. 11: B2's one trial, FE peak = 1.1 MPa
+    // Fig. 11: B2's one trial (its bar labelled T1), FE peak = 1.1 MPa
     assert!(
-        chart("<title>B2: L4–L5 IDP, peak during sit-to-stand").contains("<title>FE: 1.1</title>")
+        chart("<title>B2: L4–L5 IDP, peak during sit-to-stand").contains("<title>T1: 1.1</title>")
     );
     // Table 2 beside the published: the published TTA SI
     assert!(html.contains("<td>0.83 (0.11)</td><td>1 (0.1)</td><td>1.647</td><td>0.000*</td>"));

@@ -12,6 +12,10 @@
 //! Every test uses an iceoryx2 domain of its own (`SPINE_IPC_DOMAIN`), so it can check that
 //! no shared-memory file is left behind.
 
+#[path = "common/domain.rs"]
+mod domain;
+
+use domain::assert_clean;
 use spine_host::Domain;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
@@ -46,12 +50,6 @@ fn variant(dir: &Path, shipped: &str, name: &str, replace: &[(&str, String)]) ->
     file
 }
 
-fn domain(test: &str) -> Domain {
-    Domain {
-        name: Some(format!("spinetest-sts-{test}-{}", std::process::id())),
-    }
-}
-
 fn spine_run(file: &Path, out: &Path, d: &Domain, extra: &[&str]) -> Output {
     let o = Command::new(SPINE)
         .arg("run")
@@ -75,17 +73,6 @@ fn spine_run(file: &Path, out: &Path, d: &Domain, extra: &[&str]) -> Output {
 
 fn read(p: &Path) -> Vec<u8> {
     std::fs::read(p).unwrap_or_else(|e| panic!("{}: {e}", p.display()))
-}
-
-/// The files a domain still has, apart from the `global_mgmt` file iceoryx2 keeps per prefix.
-fn assert_clean(d: Domain) {
-    let left: Vec<PathBuf> = d
-        .files()
-        .into_iter()
-        .filter(|f| !f.to_string_lossy().ends_with(".global_mgmt"))
-        .collect();
-    assert_eq!(left, Vec::<PathBuf>::new());
-    d.remove().unwrap();
 }
 
 /// msk.lumbar and tissue.lumbar packed as FMUs by the documented command,
@@ -120,7 +107,7 @@ fn fmus() -> &'static (tempfile::TempDir, PathBuf, PathBuf) {
 #[test]
 fn quick_scenario_is_bit_identical_in_process_separate_and_as_fmus() {
     let dir = tempfile::tempdir().unwrap();
-    let d = domain("quick");
+    let d = domain::domain("sts", "quick");
     let (_, msk_fmu, tissue_fmu) = fmus();
     let msk = r#"<component id="msk" type="msk.lumbar"/>"#;
     let tissue = r#"<component id="tissue" type="tissue.lumbar">"#;
@@ -195,7 +182,7 @@ fn quick_scenario_is_bit_identical_in_process_separate_and_as_fmus() {
 #[ignore = "minutes: run by .ci/run (cargo test --release -p spine-master --test sit_to_stand -- --ignored)"]
 fn full_study_at_the_coarse_mesh_runs_end_to_end() {
     let dir = tempfile::tempdir().unwrap();
-    let d = domain("study");
+    let d = domain::domain("sts", "study");
     let file = variant(dir.path(), "sit-to-stand.xml", "sit-to-stand", &[]);
     let out = dir.path().join("out");
     let o = spine_run(&file, &out, &d, &["--set", "tissue.mesh=coarse"]);

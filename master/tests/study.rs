@@ -17,7 +17,8 @@ use spine_master::{Scenario, System};
 use std::path::Path;
 
 /// `test.trial`: outputs the trial motion's first coordinate at the current time (linear
-/// interpolation), the participant's mass and whether they have an amputation.
+/// interpolation), the participant's mass and whether they have an amputation; writes the
+/// motion's path into the file `mark` names, if any.
 const TRIAL: ComponentType = ComponentType {
     name: "test.trial",
     model_description: description,
@@ -53,6 +54,8 @@ fn description() -> ModelDescription {
         "",
         None,
     ));
+    // a per-trial file: written at initialization with the trial's motion path
+    vars.push(ScalarVariable::string_parameter("mark", 103, ""));
     ModelDescription::new("test.trial", "test_trial", "study runner test", vars)
 }
 
@@ -68,6 +71,10 @@ impl Simulator for Echo {
         v.set("mass", v.real(PARTICIPANT_MASS));
         let amputated = v.string(PARTICIPANT_AMPUTATION) != "none";
         v.set("amputated", f64::from(u8::from(amputated)));
+        if !v.string("mark").is_empty() {
+            std::fs::write(v.string("mark"), v.string(TRIAL_MOTION))
+                .map_err(|e| Fmi2Error::error(e.to_string()))?;
+        }
         Ok(())
     }
     fn do_step(&mut self, t: f64, h: f64, v: &mut Variables) -> Fmi2Result<Status> {
@@ -87,8 +94,9 @@ fn scenario(dir: &Path) -> Scenario {
     motion(&dir.join("A2_T1.mot"), 0.2, 2.0, 0.9);
     motion(&dir.join("B1_T1.mot"), 1.0, -1.0, 1.5);
     std::fs::write(dir.join("B2_T1.mot"), "not a motion file\n").unwrap();
+    let mark = dir.join("{participant}-{trial}.mark");
     let xml = r#"<scenario name="study-test" version="1">
-  <components><component id="c" type="test.trial"/></components>
+  <components><component id="c" type="test.trial"><parameter name="mark" value="MARK"/></component></components>
   <connections/>
   <study normalize="100">
     <participant id="A1" group="TTA" height="1.84" mass="99" amputation="left">
@@ -107,7 +115,8 @@ fn scenario(dir: &Path) -> Scenario {
   <outputs dir="out" timeseries="csv">
     <record variable="c.q"/><record variable="c.mass"/><record variable="c.amputated"/>
   </outputs>
-</scenario>"#;
+</scenario>"#
+        .replace("MARK", &mark.display().to_string());
     let file = dir.join("study.xml");
     std::fs::write(&file, xml).unwrap();
     Scenario::from_file(&file).unwrap()
@@ -158,6 +167,13 @@ fn every_trial_runs_on_its_grid_with_its_parameters() {
     ] {
         let r = rows(&out.join(format!("{id}.csv")));
         assert_eq!(r.len(), 100, "{id}");
+        // {participant} and {trial} in a string parameter name the trial's own file
+        let mark = dir.path().join(format!("{}.mark", id.replace('/', "-")));
+        let motion = std::fs::read_to_string(&mark).unwrap();
+        assert!(
+            motion.ends_with(&format!("{}.mot", id.replace('/', "_"))),
+            "{motion}"
+        );
         assert_eq!(r[0][0], 0.0);
         assert!((r[99][0] - duration).abs() < 1e-12, "{id}: {}", r[99][0]);
         for (k, row) in r.iter().enumerate() {
@@ -351,6 +367,7 @@ fn a_study_parameter_of_the_wrong_unit_is_refused() {
         type_name: "test.wrong".into(),
     };
     scenario.outputs.record.clear();
+    scenario.components[0].values.clear();
     let system = System::resolve_with(&scenario, &Registry::builtin().with(WRONG)).unwrap();
     let e = spine_master::study::check_study_parameters(&system)
         .unwrap_err()

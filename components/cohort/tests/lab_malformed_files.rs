@@ -69,27 +69,18 @@ fn malformed_lab_files_are_handled_or_refused_clearly() {
         parse_err("lab\nversion=1\nnRows=1\nnColumns=2\ntime\tx\n0\t1\n"),
         "lab.mot:7: missing end of header block: no line 'endheader' found"
     );
-    // 3. NaN gap: refused naming line, column and time (gaps must be filled by the lab)
-    let mut nan = ok;
-    nan[1].1 = "NaN";
-    assert_eq!(
-        parse_err(&body(&nan)),
-        "lab.mot:9:6: column 'knee_angle_r' at time 0.01: expected a finite number, found 'NaN'"
-    );
-    // 4. an empty cell (a gap exported as nothing): refused naming the line
-    let mut empty = ok;
-    empty[1].1 = "";
-    assert_eq!(
-        parse_err(&body(&empty)),
-        "lab.mot:9: expected 2 values (one per column label, including time), found 1"
-    );
+    // 3. NaN gap: refused naming line, column and time (gaps must be filled by the lab);
+    // 4. an empty cell (a gap exported as nothing): refused naming the line;
     // 5. text in a number cell
-    let mut text = ok;
-    text[2].1 = "n/a";
-    assert_eq!(
-        parse_err(&body(&text)),
-        "lab.mot:10:6: column 'knee_angle_r' at time 0.02: expected a finite number, found 'n/a'"
-    );
+    for (row, value, message) in [
+        (1, "NaN", "lab.mot:9:6: column 'knee_angle_r' at time 0.01: expected a finite number, found 'NaN'"),
+        (1, "", "lab.mot:9: expected 2 values (one per column label, including time), found 1"),
+        (2, "n/a", "lab.mot:10:6: column 'knee_angle_r' at time 0.02: expected a finite number, found 'n/a'"),
+    ] {
+        let mut rows = ok;
+        rows[row].1 = value;
+        assert_eq!(parse_err(&body(&rows)), message, "value {value:?}");
+    }
     // 6. the same column label twice
     assert_eq!(
         parse_err(
@@ -97,20 +88,24 @@ fn malformed_lab_files_are_handled_or_refused_clearly() {
         ),
         "lab.mot:7:6: column label 'x' appears more than once"
     );
-    // 7. duplicate time stamps: the table reads, the coordinate pipeline refuses (sample, time)
-    let mut dup = ok;
-    dup[1].0 = "0";
+    // 7. duplicate time stamps: the table reads, the coordinate pipeline refuses (sample, time);
+    // 8. non-monotonic time stamps
+    let with_times = |times: &[(usize, &'static str)]| {
+        let mut rows = ok;
+        for (k, t) in times {
+            rows[*k].0 = t;
+        }
+        body(&rows)
+    };
     assert_eq!(
-        motion_err(&body(&dup)),
+        motion_err(&with_times(&[(1, "0")])),
         "lab.mot: signal 'knee_angle_r': time is not strictly increasing at sample 1 (0 s)"
     );
-    // 8. non-monotonic time stamps
-    let mut back = ok;
-    back[1].0 = "0.02";
-    back[2].0 = "0.01";
-    assert!(motion_err(&body(&back)).starts_with(
-        "lab.mot: signal 'knee_angle_r': sample 1 at time 0.02 s breaks the sampling grid"
-    ));
+    assert!(
+        motion_err(&with_times(&[(1, "0.02"), (2, "0.01")])).starts_with(
+            "lab.mot: signal 'knee_angle_r': sample 1 at time 0.02 s breaks the sampling grid"
+        )
+    );
 }
 
 #[test]

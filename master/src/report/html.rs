@@ -1,8 +1,9 @@
 //! `report.html`: the sections of the seed's results in its order (Table 2, symmetry, Figs.
-//! 6, 7, net loads, 8, 10, 11, residuals), then provenance and trials. Each section that
+//! 6, 7, net loads, 8, 10, 11), the coupling check (connector moments), residuals, then
+//! provenance and trials. Each section that
 //! lacks recorded variables says which instead of failing.
 
-use super::figures::{curves, idp, loads_vs_rotations};
+use super::figures::{connectors, curves, idp, loads_vs_rotations};
 use super::svg::escape;
 use super::tables;
 use crate::study::people;
@@ -36,8 +37,11 @@ td,th{border:1px solid #ccc;padding:3px 6px;text-align:left}th{background:#f3f3f
 .failed{color:#b00}.sig{font-weight:bold}.missing{color:#a60}figure{display:inline-block;margin:0.3em}\
 code{font-size:12px}";
 
+/// What the connector figure shows and means (docs/study.md, "The connector moments").
+const CONNECTORS: &str = "<p>Magnitude of the moment each FE connector applies to the upper vertebra so that the FE spine takes the MSK rotations under the MSK loads (N·m; group means bold over every trial). It measures how far the MSK loads and rotations are from an equilibrium of the FE tissues, and it is the seed's method, not a defect of the chain: rotations prescribed from a rigid MSK spine onto a deformable FE spine. A connector carries (i) the moment the MSK lumbar rhythm's couplers move between levels (static optimization balances the independent coordinates, as OpenSim), (ii) the difference between the FE tissues' moment at the prescribed rotation under these loads (disc, ligaments, facet contact) and the MSK bushing's, and (iii) the weight and inertia of L1–L4, which the FE does not receive. Balanced at every level (<code>--set msk.equilibrium=every_level</code>), (i) is gone and the AB1 T1 peak at L4–L5 halves (20.0 → 9.2 N·m). See docs/study.md, \"The connector moments\".</p>";
+
 /// The report's sections, in order: (id, heading).
-pub const SECTIONS: [(&str, &str); 11] = [
+pub const SECTIONS: [(&str, &str); 12] = [
     ("table2", "Table 2: group comparison"),
     ("symmetry", "Symmetry index"),
     ("fig6", "Fig. 6: trunk–pelvis angles"),
@@ -48,6 +52,10 @@ pub const SECTIONS: [(&str, &str); 11] = [
     (
         "fig11",
         "Fig. 11: the participant matched to Wilke et al. 2001",
+    ),
+    (
+        "connectors",
+        "Coupling check: FE connector moments per level",
     ),
     ("residuals", "Residuals, reserves and strength"),
     ("provenance", "Provenance"),
@@ -156,7 +164,7 @@ fn idp_sections(h: &mut String, s: &StudySeries) {
             let (height, mass) = s.info(&id).map_or((f64::NAN, f64::NAN), |p| (p.height, p.mass));
             let _ = write!(
                 h,
-                "<p>Participant {} ({} m, {} kg; {}), trial mean ± SD, white bars. {wilke}.</p>",
+                "<p>Participant {} ({} m, {} kg; {}): one white bar per trial for each source (FE plain, MSK eq. (6) diagonal hatching, eq. (7) crossed), as the seed's Fig. 11. {wilke} (grey).</p>",
                 escape(&id),
                 tables::fmt(height),
                 tables::fmt(mass),
@@ -209,10 +217,18 @@ pub fn write_report(
     }
     idp_sections(&mut h, s);
     section(&mut h, 8);
-    h.push_str(&tables::residuals(s));
+    match connectors::figure(s) {
+        Ok(svgs) => {
+            h.push_str(CONNECTORS);
+            figures(&mut h, &svgs);
+        }
+        Err(why) => missing(&mut h, &why),
+    }
     section(&mut h, 9);
-    provenance_section(&mut h, provenance);
+    h.push_str(&tables::residuals(s));
     section(&mut h, 10);
+    provenance_section(&mut h, provenance);
+    section(&mut h, 11);
     trials_section(&mut h, outcomes);
     h.push_str("</body></html>\n");
     let path = out.join("report.html");

@@ -132,49 +132,21 @@ fn component(e: &Element, base: &Path) -> Result<ComponentSpec, ScenarioError> {
             return Err(ScenarioError::at(&h.at, "host=\"\" names no service"));
         }
     }
-    let timeout = match e.attribute("timeout") {
-        None => None,
-        Some(a) => match a.value.trim().parse::<f64>() {
-            Ok(t) if t.is_finite() && t > 0.0 => Some(t),
-            _ => {
-                return Err(ScenarioError::at(
-                    &a.at,
-                    format!(
-                        "timeout=\"{}\" must be a positive number of seconds",
-                        a.value
-                    ),
-                ))
-            }
-        },
-    };
-    if let (Some(a), Process::InProcess) = (e.attribute("timeout"), process) {
-        return Err(ScenarioError::at(
-            &a.at,
-            "timeout= applies to a component in a separate process (process=\"separate\")",
-        ));
-    }
-    let spin = match e.attribute("spin") {
-        None => None,
-        Some(a) => match a.value.trim().parse::<f64>() {
-            // at most one liveness slice (50 ms), so a crashed host is still noticed fast
-            Ok(t) if (0.0..=0.05).contains(&t) => Some(t),
-            _ => {
-                return Err(ScenarioError::at(
-                    &a.at,
-                    format!(
-                        "spin=\"{}\" must be a number of seconds from 0 to 0.05 (e.g. 0.00005)",
-                        a.value
-                    ),
-                ))
-            }
-        },
-    };
-    if let (Some(a), Process::InProcess) = (e.attribute("spin"), process) {
-        return Err(ScenarioError::at(
-            &a.at,
-            "spin= applies to a component in a separate process (process=\"separate\")",
-        ));
-    }
+    let timeout = process_seconds(
+        e,
+        "timeout",
+        process,
+        |t| t.is_finite() && t > 0.0,
+        "a positive number of seconds",
+    )?;
+    // at most one liveness slice (50 ms), so a crashed host is still noticed fast
+    let spin = process_seconds(
+        e,
+        "spin",
+        process,
+        |t| (0.0..=0.05).contains(&t),
+        "a number of seconds from 0 to 0.05 (e.g. 0.00005)",
+    )?;
     let resources = e
         .attribute("resources")
         .map(|a| existing_path(a, base))
@@ -223,6 +195,37 @@ fn component(e: &Element, base: &Path) -> Result<ComponentSpec, ScenarioError> {
         values,
         at: e.at.clone(),
     })
+}
+
+/// A component's attribute `name` in seconds that only a component in a separate process
+/// takes (`timeout=`, `spin=`): `None` when absent; refused when not a number for which
+/// `valid` holds (the message says it must be `what`) or on an in-process component.
+fn process_seconds(
+    e: &Element,
+    name: &str,
+    process: Process,
+    valid: impl Fn(f64) -> bool,
+    what: &str,
+) -> Result<Option<f64>, ScenarioError> {
+    let Some(a) = e.attribute(name) else {
+        return Ok(None);
+    };
+    let t = match a.value.trim().parse::<f64>() {
+        Ok(t) if valid(t) => t,
+        _ => {
+            return Err(ScenarioError::at(
+                &a.at,
+                format!("{name}=\"{}\" must be {what}", a.value),
+            ))
+        }
+    };
+    if process == Process::InProcess {
+        return Err(ScenarioError::at(
+            &a.at,
+            format!("{name}= applies to a component in a separate process (process=\"separate\")"),
+        ));
+    }
+    Ok(Some(t))
 }
 
 fn connection(e: &Element) -> Result<ConnectionSpec, ScenarioError> {

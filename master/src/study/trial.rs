@@ -44,7 +44,8 @@ fn path_text(p: Option<&Path>) -> String {
 }
 
 /// The scenario's system with this participant's and trial's study parameters set (after
-/// the scenario's own start values, so they win) on every component that declares them.
+/// the scenario's own start values, so they win) on every component that declares them, and
+/// [`PARTICIPANT_PLACEHOLDER`] and [`TRIAL_PLACEHOLDER`] replaced in every string value.
 pub fn trial_system(base: &System, participant: &Participant, trial: &Trial) -> System {
     let amputation = match participant.amputation {
         None => "none",
@@ -71,9 +72,22 @@ pub fn trial_system(base: &System, participant: &Participant, trial: &Trial) -> 
                 pc.start_values.push((vr, value.clone()));
             }
         }
+        // a per-trial file or folder (e.g. tissue.lumbar's `vtu_directory`) names its trial
+        for (_, value) in &mut pc.start_values {
+            if let Value::String(text) = value {
+                *text = text
+                    .replace(PARTICIPANT_PLACEHOLDER, &participant.id)
+                    .replace(TRIAL_PLACEHOLDER, &trial.id);
+            }
+        }
     }
     system
 }
+
+/// In a study, every string parameter value has this replaced by the participant's id …
+pub const PARTICIPANT_PLACEHOLDER: &str = "{participant}";
+/// … and this by the trial's id (`--set tissue.vtu_directory=vtu/{participant}/{trial}`).
+pub const TRIAL_PLACEHOLDER: &str = "{trial}";
 
 /// The trial's grid: `points` evenly spaced times from the first to the last sample of its
 /// motion file (lift-off to upright standing), the scenario's algorithm and iteration

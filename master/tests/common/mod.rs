@@ -9,7 +9,8 @@
 //! - vertical GRF: left 500·q N, right 400·q N;
 //! - pelvis residuals: forces 0.005·m·g·q N, moments 0.02·m·g·q N·m (m the participant's
 //!   mass); reserve 2·q N·m; strength factor 1 + (amputated ? 1 : 0);
-//! - intradiscal pressure 1e6·q Pa, annulus von Mises peak 2e6·q Pa, facet force sum 100·q N.
+//! - intradiscal pressure 1e6·q Pa, annulus von Mises peak 2e6·q Pa, facet force sum 100·q N;
+//! - connector reaction moments of every FE level (3, 4, 12)·q N·m, magnitude 13·|q|.
 
 #![allow(dead_code)]
 
@@ -53,6 +54,16 @@ pub fn outputs() -> Vec<(String, &'static str, f64, bool)> {
     v.push(("L4_L5.facet_force.sum".into(), "N", 100.0, false));
     for r in ["flexion_extension", "lateral_bending", "axial_rotation"] {
         v.push((format!("L4_L5.{r}"), "rad", 0.5, false));
+    }
+    for level in spine_api::coupling::Level::FE {
+        for (c, f) in [("x", 3.0), ("y", 4.0), ("z", 12.0)] {
+            v.push((
+                format!("{}.reaction_moment.{c}", level.name()),
+                "N.m",
+                f,
+                false,
+            ));
+        }
     }
     v
 }
@@ -189,10 +200,45 @@ pub const TRIALS: [(&str, &str, f64, f64, f64); 5] = [
 
 /// A study of `test.outcomes` in `dir`: TTA participants A1 (amputation left, so intact
 /// right) and A2 (amputation right, intact left), able-bodied B1 (dominant right) and B2
-/// (dominant left), every output recorded, 100 points per trial.
+/// (dominant left), the trials of [`TRIALS`], every output recorded, 100 points per trial.
 pub fn outcomes_scenario(dir: &Path) -> spine_master::Scenario {
-    for (p, t, a, b, d) in TRIALS {
-        motion(&dir.join(format!("{p}_{t}.mot")), a, b, d);
+    outcomes_study(
+        dir,
+        &[
+            (
+                "A1",
+                r#"group="TTA" height="1.84" mass="99" amputation="left""#,
+            ),
+            (
+                "A2",
+                r#"group="TTA" height="1.80" mass="90" amputation="right""#,
+            ),
+            (
+                "B1",
+                r#"group="AB" height="1.66" mass="60" amputation="none" intact="right""#,
+            ),
+            ("B2", r#"group="AB" height="1.70" mass="65" intact="left""#),
+        ],
+        &TRIALS,
+    )
+}
+
+/// A study of `test.outcomes` in `dir` (`outcomes.xml`): each participant (id, its XML
+/// attributes) with its trials of `trials` (participant, trial, a, b, duration: motion
+/// q = a + b·t), every output recorded, 100 points per trial.
+pub fn outcomes_study(
+    dir: &Path,
+    participants: &[(&str, &str)],
+    trials: &[(&str, &str, f64, f64, f64)],
+) -> spine_master::Scenario {
+    let mut study = String::new();
+    for (id, attributes) in participants {
+        study += &format!("\n    <participant id=\"{id}\" {attributes}>\n      ");
+        for (p, t, a, b, d) in trials.iter().filter(|t| t.0 == *id) {
+            motion(&dir.join(format!("{p}_{t}.mot")), *a, *b, *d);
+            study += &format!("<trial id=\"{t}\" motion=\"{p}_{t}.mot\"/>");
+        }
+        study += "\n    </participant>";
     }
     let mut record = String::new();
     for (name, _, _, _) in outputs() {
@@ -203,19 +249,7 @@ pub fn outcomes_scenario(dir: &Path) -> spine_master::Scenario {
         r#"<scenario name="outcomes-test" version="1">
   <components><component id="body" type="test.outcomes"/></components>
   <connections/>
-  <study normalize="100">
-    <participant id="A1" group="TTA" height="1.84" mass="99" amputation="left">
-      <trial id="T1" motion="A1_T1.mot"/><trial id="T2" motion="A1_T2.mot"/>
-    </participant>
-    <participant id="A2" group="TTA" height="1.80" mass="90" amputation="right">
-      <trial id="T1" motion="A2_T1.mot"/>
-    </participant>
-    <participant id="B1" group="AB" height="1.66" mass="60" amputation="none" intact="right">
-      <trial id="T1" motion="B1_T1.mot"/>
-    </participant>
-    <participant id="B2" group="AB" height="1.70" mass="65" intact="left">
-      <trial id="T1" motion="B2_T1.mot"/>
-    </participant>
+  <study normalize="100">{study}
   </study>
   <outputs dir="out" timeseries="csv">{record}</outputs>
 </scenario>"#
@@ -223,4 +257,47 @@ pub fn outcomes_scenario(dir: &Path) -> spine_master::Scenario {
     let file = dir.join("outcomes.xml");
     std::fs::write(&file, xml).unwrap();
     spine_master::Scenario::from_file(&file).unwrap()
+}
+
+/// A study of `test.outcomes` run to the end with its tables and report.
+pub struct OutcomesRun {
+    pub outcomes: Vec<spine_master::study::TrialOutcome>,
+    pub series: spine_master::study::StudySeries,
+    pub files: spine_master::study::SummaryFiles,
+    /// The text of `report.html`.
+    pub html: String,
+}
+
+/// Runs `scenario` (2 jobs; every trial must complete) into `out`, writes the summaries and
+/// the report there.
+pub fn run_outcomes(scenario: &spine_master::Scenario, out: &Path) -> OutcomesRun {
+    use spine_master::report::{write_report, Provenance};
+    use spine_master::study::{
+        run_study, write_summaries, StudySeries, StudySettings, TrialStatus,
+    };
+    let registry = spine_master::registry::Registry::builtin().with(OUTCOMES);
+    let system = spine_master::System::resolve_with(scenario, &registry).unwrap();
+    let settings = StudySettings {
+        jobs: 2,
+        force: false,
+    };
+    let outcomes = run_study(scenario, &system, out, &settings, &|_| {});
+    assert!(
+        outcomes.iter().all(|o| o.status == TrialStatus::Done),
+        "{outcomes:?}"
+    );
+    let series = StudySeries::read_study(&outcomes, scenario.study.as_ref()).unwrap();
+    let files = write_summaries(&series, out).unwrap();
+    let provenance = Provenance {
+        scenario: scenario.file.clone(),
+        inputs: Vec::new(),
+    };
+    let report = write_report(&scenario.name, &provenance, &outcomes, &series, out).unwrap();
+    let html = std::fs::read_to_string(report).unwrap();
+    OutcomesRun {
+        outcomes,
+        series,
+        files,
+        html,
+    }
 }

@@ -33,6 +33,17 @@ pub fn group_figure(s: &StudySeries, q: &Quantity, title: &str) -> Result<String
     let curves = s
         .curves(q)
         .ok_or_else(|| format!("{title}: not recorded ({})", q.variable))?;
+    Ok(group_figure_of(s, &curves, title, &q.axis()))
+}
+
+/// The figure of every trial's curve (light) under each group's mean of its participants'
+/// mean curves (bold), y labelled `y_label`.
+pub fn group_figure_of(
+    s: &StudySeries,
+    curves: &[crate::study::TrialCurve],
+    title: &str,
+    y_label: &str,
+) -> String {
     let mut light = Vec::new();
     let mut bold = Vec::new();
     for g in group_styles(s) {
@@ -44,7 +55,7 @@ pub fn group_figure(s: &StudySeries, q: &Quantity, title: &str) -> Result<String
                 Style::light(g.colour),
             ));
         }
-        let means: Vec<Vec<f64>> = participant_means(s, &curves, &g.group)
+        let means: Vec<Vec<f64>> = participant_means(s, curves, &g.group)
             .into_iter()
             .map(|(_, c)| c)
             .collect();
@@ -60,11 +71,5 @@ pub fn group_figure(s: &StudySeries, q: &Quantity, title: &str) -> Result<String
         ));
     }
     light.extend(bold);
-    Ok(LineChart::new(
-        title,
-        "movement, lift-off to standing (%)",
-        &q.axis(),
-        light,
-    )
-    .to_svg())
+    LineChart::new(title, "movement, lift-off to standing (%)", y_label, light).to_svg()
 }

@@ -5,8 +5,8 @@
 //! standing, against Wilke et al. 2001 (0.5 MPa standing, 1.1 MPa peak standing up).
 //!
 //! Bars: group mean ± SD of the participants' means (Fig. 10: AB red, TTA blue, Wilke grey;
-//! eq. (6) hatched diagonally, eq. (7) crossed); the matched participant's trial mean ± SD
-//! (Fig. 11, white bars).
+//! eq. (6) hatched diagonally, eq. (7) crossed); one white bar per trial of the matched
+//! participant per source (Fig. 11).
 
 use super::group_styles;
 use crate::analysis::{idp_dreischarf, idp_ghezelbash, IdpSettings, Summary, WILKE_2001};
@@ -114,6 +114,23 @@ fn wilke_group(panel: usize) -> BarGroup {
     }
 }
 
+/// One panel's chart: `title` before the panel's name, the panel's unit on y.
+fn panel_chart(panel: usize, title: &str, groups: Vec<BarGroup>, id: &str, width: f64) -> String {
+    let (name, unit, _) = PANELS[panel];
+    BarChart {
+        title: format!("{title}L4–L5 IDP, {name}"),
+        y_label: if unit.is_empty() {
+            "IDP / IDP standing".into()
+        } else {
+            format!("IDP ({unit})")
+        },
+        groups,
+        id: format!("{id}-{panel}"),
+        width,
+    }
+    .to_svg()
+}
+
 /// Fig. 10: per panel, each group's mean ± SD (over participants) per source, and Wilke.
 pub fn fig10(s: &StudySeries, idp: &[TrialIdp]) -> Vec<String> {
     let styles = group_styles(s);
@@ -151,18 +168,7 @@ pub fn fig10(s: &StudySeries, idp: &[TrialIdp]) -> Vec<String> {
                 });
             }
             groups.push(wilke_group(panel));
-            let (title, unit, _) = PANELS[panel];
-            BarChart {
-                title: format!("L4–L5 IDP, {title}"),
-                y_label: if unit.is_empty() {
-                    "IDP / IDP standing".into()
-                } else {
-                    format!("IDP ({unit})")
-                },
-                groups,
-                id: format!("fig10-{panel}"),
-            }
-            .to_svg()
+            panel_chart(panel, "", groups, "fig10", 520.0)
         })
         .collect()
 }
@@ -182,7 +188,9 @@ pub fn matched_participant(s: &StudySeries) -> Option<String> {
         .map(|p| p.id.clone())
 }
 
-/// Fig. 11: the matched participant's trial mean ± SD per source (white bars) and Wilke.
+/// Fig. 11 (the seed's layout): one white bar per trial of the matched participant for
+/// each source (FE plain, eq. (6) hatched diagonally, eq. (7) crossed), labelled with the
+/// trial id, beside Wilke's volunteer (grey); per panel the trial's own value, no SD.
 pub fn fig11(idp: &[TrialIdp], participant: &str) -> Vec<String> {
     let mine: Vec<&TrialIdp> = idp
         .iter()
@@ -190,43 +198,31 @@ pub fn fig11(idp: &[TrialIdp], participant: &str) -> Vec<String> {
         .collect();
     (0..3)
         .map(|panel| {
-            let mut bars = Vec::new();
-            for (k, (name, hatch)) in SOURCES.iter().enumerate() {
-                let v: Vec<f64> = mine
-                    .iter()
-                    .filter_map(|t| t.curves[k].as_ref())
-                    .map(|c| standing_peak(c)[PANELS[panel].2])
-                    .collect();
-                if v.is_empty() {
-                    continue;
-                }
-                let sum = Summary::of(&v);
-                bars.push(Bar {
-                    label: name.to_string(),
-                    value: sum.mean,
-                    sd: Some(sum.sd).filter(|v| v.is_finite()),
-                    fill: "white".into(),
-                    hatch: *hatch,
-                });
-            }
-            let (title, unit, _) = PANELS[panel];
-            BarChart {
-                title: format!("{participant}: L4–L5 IDP, {title}"),
-                y_label: if unit.is_empty() {
-                    "IDP / IDP standing".into()
-                } else {
-                    format!("IDP ({unit})")
-                },
-                groups: vec![
-                    BarGroup {
-                        label: format!("{participant} ({} trials)", mine.len()),
+            let mut groups: Vec<BarGroup> = SOURCES
+                .iter()
+                .enumerate()
+                .filter_map(|(k, (name, hatch))| {
+                    let bars: Vec<Bar> = mine
+                        .iter()
+                        .filter_map(|t| {
+                            t.curves[k].as_ref().map(|c| Bar {
+                                label: t.trial.clone(),
+                                value: standing_peak(c)[PANELS[panel].2],
+                                sd: None,
+                                fill: "white".into(),
+                                hatch: *hatch,
+                            })
+                        })
+                        .collect();
+                    let n = bars.len();
+                    (n > 0).then(|| BarGroup {
+                        label: format!("{name} ({n} trial{})", if n == 1 { "" } else { "s" }),
                         bars,
-                    },
-                    wilke_group(panel),
-                ],
-                id: format!("fig11-{panel}"),
-            }
-            .to_svg()
+                    })
+                })
+                .collect();
+            groups.push(wilke_group(panel));
+            panel_chart(panel, &format!("{participant}: "), groups, "fig11", 760.0)
         })
         .collect()
 }

@@ -2,9 +2,11 @@
 //! muscle-group forces (Fig. 7) and L4–L5 net loads as group means over individual trials
 //! ([`curves`]); L4–L5 tissue loads against the L4–L5 rotations ([`loads_vs_rotations`],
 //! Fig. 8); L4–L5 intradiscal pressure from the FE component and from the MSK load with
-//! eqs. (6) and (7) against Wilke et al. 2001 ([`idp`], Figs. 10 and 11). A figure whose
-//! variables were not recorded is replaced by a sentence naming them.
+//! eqs. (6) and (7) against Wilke et al. 2001 ([`idp`], Figs. 10 and 11); the FE connector
+//! reaction moments per level, the coupled chain's consistency check ([`connectors`]). A
+//! figure whose variables were not recorded is replaced by a sentence naming them.
 
+pub mod connectors;
 pub mod curves;
 pub mod idp;
 pub mod loads_vs_rotations;

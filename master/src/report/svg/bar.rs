@@ -38,11 +38,13 @@ pub struct BarChart {
     pub groups: Vec<BarGroup>,
     /// Prefix of the hatch pattern ids, unique within the page.
     pub id: String,
+    /// px (the height is 320 px).
+    pub width: f64,
 }
 
 impl BarChart {
-    /// The chart as an `<svg>` element, 520 × 320 px; the value of every bar is printed
-    /// above it.
+    /// The chart as an `<svg>` element, [`Self::width`] × 320 px; the value of every bar is
+    /// printed above it.
     pub fn to_svg(&self) -> String {
         let values = self.groups.iter().flat_map(|g| {
             g.bars.iter().flat_map(|b| {
@@ -53,7 +55,7 @@ impl BarChart {
         let (y0, y1) = padded_range(values, true);
         let n = self.groups.len().max(1) as f64;
         let frame = Frame {
-            width: 520.0,
+            width: self.width,
             height: 320.0,
             margins: [66.0, 20.0, 32.0, 56.0],
             x: (0.0, n),
@@ -151,6 +153,7 @@ mod tests {
             title: "IDP".into(),
             y_label: "MPa".into(),
             id: "fig10a".into(),
+            width: 520.0,
             groups: vec![
                 BarGroup {
                     label: "AB".into(),
