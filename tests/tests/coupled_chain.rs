@@ -7,9 +7,16 @@
 //! body frame (L5 is the FE's fixed base). MSK in m, N, N·m; FE inside in mm, N, N·mm.
 
 use nalgebra::{Isometry3, UnitQuaternion, Vector3};
+use spine_api::coupling::Level;
 use spine_musculoskeletal::component::analysis::vertebra_body;
 use spine_musculoskeletal::component::angles::zxy_angles;
 use spine_musculoskeletal::component::{LumbarAnalysis, MskSettings, PointOutputs};
+use spine_musculoskeletal::joint_reaction::{
+    AppliedOn, ExpressedIn, JointReaction, ReactionRequest,
+};
+use spine_musculoskeletal::joints_file::LumbarJoints;
+use spine_musculoskeletal::optimization::Equilibrium;
+use spine_musculoskeletal::tools::trial::FrameBuilder;
 use spine_tissue::lumbar::component::{CoupledLumbar, CoupledSettings, MuscleLoad, PointInputs};
 use spine_tissue::lumbar::{MeshResolution, VERTEBRAE};
 use spine_tissue::results::Results;
@@ -51,10 +58,16 @@ const TTA1_T1: CohortTrial = CohortTrial {
 
 impl CohortTrial {
     fn analysis(&self) -> LumbarAnalysis {
+        self.analysis_with(Equilibrium::default())
+    }
+
+    /// The analysis with static optimization's moment balance on the independent
+    /// coordinates (msk.lumbar's default, OpenSim's) or at every level.
+    fn analysis_with(&self, equilibrium: Equilibrium) -> LumbarAnalysis {
         let dir = repo(&format!("scenarios/sit-to-stand/cohort/{}", self.id));
         let motion = dir.join(format!("{}_{}.mot", self.id, self.trial));
         let loads = dir.join(format!("{}_{}_loads.xml", self.id, self.trial));
-        let s = MskSettings::for_trial(
+        let mut s = MskSettings::for_trial(
             &motion,
             Some(&loads),
             self.height,
@@ -62,6 +75,7 @@ impl CohortTrial {
             self.amputation,
         )
         .unwrap();
+        s.equilibrium = equilibrium;
         LumbarAnalysis::new(&s).unwrap()
     }
 
@@ -105,17 +119,22 @@ fn t12_centre_in_l1(a: &LumbarAnalysis) -> Vector3<f64> {
 /// muscle attachment on L1…L4 and the T12–L1 load), taken from each vertebra's frame into
 /// L5's frame with the MSK model's kinematics at the current point.
 fn msk_resultant_in_l5(a: &LumbarAnalysis, p: &PointOutputs) -> (Vector3<f64>, Vector3<f64>) {
-    let pose = poses(a);
-    let origins = std::array::from_fn(|v| (pose[4].inverse() * pose[v]).translation.vector);
-    resultant_in_l5(a, p, &origins)
+    resultant_in_l5(a, p, &msk_origins_in_l5(a), 3)
 }
 
-/// As [`msk_resultant_in_l5`], with the origins of L1…L4 in L5's frame given (m) and the
-/// rotations from the MSK kinematics.
+/// The origins of L1…L4 in L5's frame with the MSK kinematics (m).
+fn msk_origins_in_l5(a: &LumbarAnalysis) -> [Vector3<f64>; 4] {
+    let pose = poses(a);
+    std::array::from_fn(|v| (pose[4].inverse() * pose[v]).translation.vector)
+}
+
+/// As [`msk_resultant_in_l5`], with the origins of L1…L4 in L5's frame given (m), the
+/// rotations from the MSK kinematics and only the loads on L1…L(`through` + 1).
 fn resultant_in_l5(
     a: &LumbarAnalysis,
     p: &PointOutputs,
     origins: &[Vector3<f64>; 4],
+    through: usize,
 ) -> (Vector3<f64>, Vector3<f64>) {
     let pose = poses(a);
     let to_l5 = pose[4].inverse();
@@ -127,7 +146,7 @@ fn resultant_in_l5(
         m += (origins[v] + rot * at).cross(&fl) + rot * moment;
     };
     for (att, load) in a.attachments.iter().zip(&p.attachments) {
-        if let Some(v) = VERTEBRAE[..4].iter().position(|b| *b == att.body) {
+        if let Some(v) = VERTEBRAE[..=through].iter().position(|b| *b == att.body) {
             add(v, load.force, load.point, Vector3::zeros());
         }
     }
@@ -315,7 +334,7 @@ fn fe_base_reaction_equals_the_msk_resultant_in_l5s_frame() {
                 let b = fe.lumbar.body(v).unwrap();
                 fe.state.body_centre(&fe.lumbar.model, b) / 1000.0
             });
-            let (f, m) = resultant_in_l5(a, &p, &fe_origins);
+            let (f, m) = resultant_in_l5(a, &p, &fe_origins, 3);
             // the connectors prescribe the rotations: with the support of L5 they hold every
             // body (couples on L1–L4, whose translations are free and forces balance)
             let held: Vector3<f64> = (0..5)
@@ -353,6 +372,192 @@ fn fe_base_reaction_equals_the_msk_resultant_in_l5s_frame() {
     assert!(unscaled[1] > 100.0 * at_scale[1], "{unscaled:?}");
     // the FE discs compress and shear under ~2 kN; the rigid MSK levels do not
     assert!(at_scale[2] < 10.0, "{} mm", at_scale[2]);
+}
+
+/// Per level (L1_L2 … L4_L5, index 0–3) at the points of a trial, all in L5's frame (N·m): the
+/// FE connector's reaction moment on the upper vertebra, the MSK joint reaction moment on it
+/// (the moment the rigid MSK joint transmits besides its bushing: the lumbar rhythm's coupler
+/// constraint and any reserve), the moment of the contract's loads on the vertebrae above
+/// about the joint centre with the MSK and with the FE positions, and the FE tissues' moment
+/// on the upper vertebra (disc, facets, ligaments: what balances the rest).
+struct LevelMoments {
+    connector: Vector3<f64>,
+    msk_joint: Vector3<f64>,
+    applied_msk: Vector3<f64>,
+    applied_fe: Vector3<f64>,
+    tissue: Vector3<f64>,
+    /// The MSK level's balance: rhythm + applied (MSK positions) + bushing (−K·θ, seed
+    /// Table 1 stiffnesses of scenarios/models/lumbar-joints.xml) + weight of the vertebrae
+    /// above − their m·a moment; 0 but for their rotational inertia and the bushing's small
+    /// angles.
+    msk_balance: Vector3<f64>,
+    /// Moment of the weight and inertia of the vertebrae above (MSK), which the FE lacks.
+    vertebrae: Vector3<f64>,
+}
+
+fn level_moments(
+    c: &CohortTrial,
+    equilibrium: Equilibrium,
+    points: &[usize],
+    n: usize,
+) -> Vec<[LevelMoments; 4]> {
+    let mut a = c.analysis_with(equilibrium);
+    let model = a.trial.model.clone();
+    let l5 = body(&a, "L5");
+    let joints: [usize; 4] =
+        std::array::from_fn(|l| model.parent_joint_of(body(&a, VERTEBRAE[l])).unwrap());
+    let requests = joints
+        .iter()
+        .map(|&joint| ReactionRequest {
+            joint,
+            on: AppliedOn::Child,
+            frame: ExpressedIn::Body(l5),
+        })
+        .collect();
+    let mut jr = JointReaction::new(&model, requests).unwrap();
+    let joints_file = LumbarJoints::read(repo("scenarios/models/lumbar-joints.xml")).unwrap();
+    let stiffness: [[f64; 3]; 4] =
+        std::array::from_fn(|l| joints_file.level(Level::FE[l].name()).unwrap().stiffness);
+    let mut builder = FrameBuilder::new(&a.trial).unwrap();
+    let mut fe = coarse_fe(c.scale());
+    let times = grid(&a, n);
+    let mut all = Vec::new();
+    for &k in points {
+        let t = times[k];
+        let p = a.point(t).unwrap();
+        let (state, loads) = builder.frame(&a.trial, t).unwrap();
+        let tensions = p
+            .solution
+            .muscle_tensions(&model, a.static_optimization().actuators());
+        let reactions = jr.compute(
+            &model,
+            a.multibody(),
+            a.kinematics(),
+            &state.q,
+            &loads,
+            &tensions,
+        );
+        let (out, _) = fe.solve_point(t, &fe_inputs(&a, &p)).unwrap();
+        let pose = poses(&a);
+        let msk_origins = msk_origins_in_l5(&a);
+        let fe_origins: [Vector3<f64>; 4] = std::array::from_fn(|v| {
+            let b = fe.lumbar.body(v).unwrap();
+            fe.state.body_centre(&fe.lumbar.model, b) / 1000.0
+        });
+        all.push(std::array::from_fn(|l| {
+            let to_l5 = |v: usize| (pose[4].inverse() * pose[v]).rotation;
+            // the joint centre: the child frame's origin on the upper vertebra
+            let offset = to_l5(l) * model.joints[joints[l]].child_frame.translation;
+            let about = |origins: &[Vector3<f64>; 4]| {
+                let (f, m) = resultant_in_l5(&a, &p, origins, l);
+                m - (origins[l] + offset).cross(&f)
+            };
+            let parent = if l == 3 {
+                UnitQuaternion::identity()
+            } else {
+                to_l5(l + 1)
+            };
+            let connector = parent * out[l].reaction_moment;
+            let applied_fe = about(&fe_origins);
+            let applied_msk = about(&msk_origins);
+            // contract angles (flexion about z, bending about x, axial about y), Dof order
+            let [fe_k, lb_k, ar_k] = stiffness[l];
+            let [fe_q, lb_q, ar_q] = p.rotations[l];
+            let bushing = parent * -Vector3::new(lb_k * lb_q, ar_k * ar_q, fe_k * fe_q);
+            let centre = msk_origins[l] + offset;
+            let mb = a.multibody();
+            let ground_to_l5 = pose[4].rotation.inverse();
+            let weight_minus_ma: Vector3<f64> = (0..=l)
+                .map(|v| {
+                    let b = body(&a, VERTEBRAE[v]);
+                    let c = msk_origins[v] + to_l5(v) * mb.mass_center[b];
+                    let kin = a.kinematics();
+                    let ma = kin.point_acceleration(b, &mb.mass_center[b]);
+                    // the rate of the angular momentum about the mass centre (ground axes)
+                    let r = kin.pose[b].rotation.to_rotation_matrix();
+                    let inertia = r.matrix() * mb.inertia[b] * r.matrix().transpose();
+                    let (w, dw) = (kin.angular_velocity[b], kin.angular_acceleration[b]);
+                    let dh = inertia * dw + w.cross(&(inertia * w));
+                    (c - centre).cross(&(ground_to_l5 * (mb.mass[b] * (mb.gravity - ma))))
+                        - ground_to_l5 * dh
+                })
+                .sum();
+            LevelMoments {
+                connector,
+                msk_joint: reactions[l].moment,
+                applied_msk,
+                applied_fe,
+                tissue: -connector - applied_fe,
+                msk_balance: reactions[l].moment + applied_msk + bushing + weight_minus_ma,
+                vertebrae: weight_minus_ma,
+            }
+        }));
+    }
+    all
+}
+
+/// The finding of docs/study.md "The connector moments", on AB1 T1 at 26, 53 and 79 % of the
+/// movement: the FE connectors that impose the MSK rotations carry (i) what the rigid MSK
+/// joints carry besides their bushings — the moment the lumbar rhythm's couplers move between
+/// levels, since static optimization balanced on the independent coordinates (OpenSim's,
+/// msk.lumbar's default) balances the five levels only together, (ii) the FE tissues' moment
+/// minus the bushing's, (iii) the weight and inertia of L1–L4 the FE does not receive.
+/// Checked: the MSK level balance closes (so the applied moments and joint reactions have
+/// their signs, frames and units); balanced at every level the rhythm carries nothing and the
+/// connector moments halve.
+#[test]
+fn connector_moments_are_the_msk_rhythm_moments() {
+    let points = [5, 10, 15];
+    let mut peaks = Vec::new();
+    for (name, eq) in [
+        ("independent", Equilibrium::IndependentCoordinates),
+        ("every level", Equilibrium::EveryCoordinate),
+    ] {
+        let m = level_moments(&AB1_T1, eq, &points, 20);
+        let [mut peak, mut rhythm, mut lever, mut balance, mut vertebrae] = [0.0f64; 5];
+        for (k, levels) in m.iter().enumerate() {
+            for (l, x) in levels.iter().enumerate() {
+                eprintln!(
+                    "{name}, point {}/19, {}: |connector| {:.2} {:.2?}; |rhythm| {:.2} {:.2?}; |applied| MSK {:.2} FE {:.2}; |FE tissues| {:.2} {:.2?}; MSK balance {:.3}",
+                    points[k],
+                    Level::FE[l].name(),
+                    x.connector.norm(),
+                    x.connector.as_slice(),
+                    x.msk_joint.norm(),
+                    x.msk_joint.as_slice(),
+                    x.applied_msk.norm(),
+                    x.applied_fe.norm(),
+                    x.tissue.norm(),
+                    x.tissue.as_slice(),
+                    x.msk_balance.norm()
+                );
+                peak = peak.max(x.connector.norm());
+                rhythm = rhythm.max(x.msk_joint.norm());
+                lever = lever.max((x.applied_fe - x.applied_msk).norm());
+                balance = balance.max(x.msk_balance.norm());
+                vertebrae = vertebrae.max(x.vertebrae.norm());
+            }
+        }
+        eprintln!("{name}: largest |connector| {peak:.2} N·m, |rhythm| {rhythm:.2e}, |applied FE - MSK| {lever:.2}, L1-L4 weight and inertia {vertebrae:.2}, MSK balance {balance:.3}");
+        // the MSK side's own moment balance per level closes with the rhythm, the bushing and
+        // the weight and inertia of the vertebrae above: a sign, frame or N·mm slip in the
+        // applied moments or the joint reaction would leave newton-metres (achieved 0.024 N·m,
+        // the bushing's small angles; without the vertebrae's rotational inertia 1.5 N·m)
+        assert!(
+            balance < 0.1,
+            "{name}: MSK level balance off by {balance} N·m"
+        );
+        // the FE vertebrae sit where the discs put them: the loads' moment moves by under a
+        // newton-metre (achieved 0.90 N·m)
+        assert!(lever < 1.5, "{name}: {lever} N·m");
+        peaks.push((peak, rhythm));
+    }
+    // default: the rhythm carries several N·m per level (achieved 8.47 at L3–L4); balanced at
+    // every level it carries nothing (achieved 2.3e-13) and the connector moments halve
+    // (achieved 18.75 → 8.48 N·m)
+    assert!(peaks[0].1 > 5.0, "{peaks:?}");
+    assert!(peaks[1].1 < 1e-9, "{peaks:?}");
+    assert!(peaks[1].0 < 0.6 * peaks[0].0, "{peaks:?}");
 }
 
 /// The rotation of L4 relative to L5 read the contract's way: anterior axis down = flexion
