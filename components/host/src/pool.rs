@@ -17,9 +17,11 @@ struct Idle {
 }
 
 /// Idle spawned hosts of one source.
-#[derive(Default)]
 pub struct HostPool {
     idle: Mutex<Vec<Idle>>,
+    /// A host may serve another instance after one was freed (not for an FMU that declares
+    /// `canBeInstantiatedOnlyOncePerProcess`).
+    reuse: bool,
 }
 
 impl std::fmt::Debug for HostPool {
@@ -31,6 +33,14 @@ impl std::fmt::Debug for HostPool {
 }
 
 impl HostPool {
+    /// An empty pool; with `reuse`, freed instances' hosts serve the next instances.
+    pub fn new(reuse: bool) -> Self {
+        Self {
+            idle: Mutex::new(Vec::new()),
+            reuse,
+        }
+    }
+
     fn idle(&self) -> std::sync::MutexGuard<'_, Vec<Idle>> {
         // a panic elsewhere while the lock was held leaves a valid list
         self.idle.lock().unwrap_or_else(|e| e.into_inner())
@@ -41,9 +51,20 @@ impl HostPool {
         self.idle().is_empty()
     }
 
-    /// Adds a host; `checked` when its model description is known to be the master's.
+    /// Adds a host that never served an instance; `checked` when its model description is
+    /// known to be the master's.
     pub fn put(&self, conn: Connection, checked: bool) {
         self.idle().push(Idle { conn, checked });
+    }
+
+    /// Takes back the host of a freed instance, or tells it to exit when hosts are not
+    /// reused.
+    fn give_back(&self, mut conn: Connection) {
+        if self.reuse {
+            self.put(conn, true);
+        } else {
+            conn.exit();
+        }
     }
 
     /// The host idle longest that still runs, and whether it was checked (dead ones are
@@ -117,7 +138,7 @@ impl DerefMut for Lease {
 impl Drop for Lease {
     fn drop(&mut self) {
         if let (Some(conn), Some(pool), true) = (self.conn.take(), &self.pool, self.give_back) {
-            pool.put(conn, true);
+            pool.give_back(conn);
         }
     }
 }

@@ -45,7 +45,7 @@ pub struct RemoteSource {
 }
 
 impl RemoteSource {
-    /// Instances in hosts spawned per instance. `name` and `description` are those of the
+    /// Instances in hosts this master spawns. `name` and `description` are those of the
     /// served source (known to the master, so resolving a scenario starts no process);
     /// `source_args` tell the host what to serve. Fails when the host program is missing.
     pub fn spawn(
@@ -59,6 +59,9 @@ impl RemoteSource {
             .duration_since(UNIX_EPOCH)
             .map(|d| d.as_nanos())
             .unwrap_or(0);
+        let reuse = !description
+            .co_simulation
+            .can_be_instantiated_only_once_per_process;
         Ok(RemoteSource {
             name: format!("{name} (separate process)"),
             description,
@@ -67,7 +70,7 @@ impl RemoteSource {
                 source_args,
                 run: format!("spine/{}-{nanos:x}", std::process::id()),
                 label: "host".to_string(),
-                pool: Arc::default(),
+                pool: Arc::new(HostPool::new(reuse)),
             },
             settings,
             hosts: AtomicU64::new(0),
