@@ -4,11 +4,12 @@ pub mod error;
 pub mod line_search;
 pub mod linear;
 pub mod newton;
+pub mod ordering;
 pub mod report;
 pub mod settings;
 
 pub use error::SolveError;
-pub use linear::LinearSolver;
+pub use linear::{KeptPrecision, LinearSolver};
 pub use newton::Solver;
 pub use report::{IncrementReport, StepReport};
 pub use settings::{LineSearchSettings, NewtonSettings, TangentReuse};

@@ -1,0 +1,204 @@
+//! The sparse linear algebra on disc tangents with the nucleus cavity (the bordered,
+//! quasi-definite system `[K, −g; −gᵀ, −V/K_f]`): the fill-reducing orderings are
+//! permutations with the dense equations last, nested dissection needs fewer factorisation
+//! flops than minimum degree on the annulus ring, the unpivoted LDLᵀ solves the system and
+//! its inertia has exactly one negative pivot (the cavity's), and the single-precision kept
+//! solve agrees with the double one to single-precision round-off, bit-identically run to run.
+
+use faer::sparse::linalg::cholesky::{
+    factorize_symbolic_cholesky, CholeskySymbolicParams, SymbolicCholeskyRaw, SymmetricOrdering,
+};
+use faer::sparse::linalg::SupernodalThreshold;
+use faer::sparse::SymbolicSparseColMatRef;
+use faer::Side;
+use spine_tissue::assembly::{Assembler, Pattern, Request};
+use spine_tissue::benchmark::{disc_model, DiscOptions, DiscProblem};
+use spine_tissue::mesh::AnnulusSettings;
+use spine_tissue::model::{DofMap, State};
+use spine_tissue::solver::ordering::{fill_ordering, OrderingKind};
+use spine_tissue::solver::{KeptPrecision, LinearSolver, NewtonSettings, Solver};
+
+/// A coarse ring (3 × 32 × 4 hexahedra).
+fn coarse() -> AnnulusSettings {
+    AnnulusSettings {
+        radial: 3,
+        circumferential: 32,
+        axial: 4,
+        ..Default::default()
+    }
+}
+
+/// Tangent of the disc with nucleus on `mesh`, under its first load step if `loaded` (else at
+/// rest), with the equations of the top endplate's z translation and of the cavity pressure.
+fn disc_tangent(mesh: AnnulusSettings, loaded: bool) -> (Pattern, Vec<f64>, [usize; 2]) {
+    let problem = DiscProblem {
+        mesh,
+        ..Default::default()
+    };
+    let options = DiscOptions {
+        nucleus_bulk_modulus: Some(2000.0),
+        ..Default::default()
+    };
+    let disc = disc_model(&problem, &options).unwrap();
+    let mut state = State::new(&disc.model).unwrap();
+    if loaded {
+        Solver::new(NewtonSettings {
+            threads: 1,
+            ..Default::default()
+        })
+        .solve_step(&disc.model, &mut state)
+        .unwrap();
+    }
+    let dofs = DofMap::new(&disc.model).unwrap();
+    let mut assembler = Assembler::with_threads(1);
+    let request = Request {
+        tangent: true,
+        shifts: None,
+    };
+    let (assembly, _) = assembler
+        .assemble(&disc.model, &dofs, &state, request)
+        .unwrap();
+    let dense = [
+        dofs.eq[dofs.body(disc.top, 2)].unwrap(),
+        dofs.eq[dofs.cavity(0)].unwrap(),
+    ];
+    (assembler.pattern().unwrap().clone(), assembly.values, dense)
+}
+
+fn structure(p: &Pattern) -> SymbolicSparseColMatRef<'_, usize> {
+    SymbolicSparseColMatRef::new_checked(p.n, p.n, &p.col_ptr, None, &p.row_idx)
+}
+
+/// `K x` from the lower triangle.
+fn mul(p: &Pattern, values: &[f64], x: &[f64]) -> Vec<f64> {
+    let mut y = vec![0.0; p.n];
+    for c in 0..p.n {
+        let range = p.col_ptr[c]..p.col_ptr[c + 1];
+        for (&r, &v) in p.row_idx[range.clone()].iter().zip(&values[range]) {
+            y[r] += v * x[c];
+            if r != c {
+                y[c] += v * x[r];
+            }
+        }
+    }
+    y
+}
+
+fn norm(v: &[f64]) -> f64 {
+    v.iter().map(|x| x * x).sum::<f64>().sqrt()
+}
+
+/// Factorisation flops `Σ c_j²` over the column counts of L for a permutation.
+fn flops(p: &Pattern, fwd: &[usize], inv: &[usize]) -> f64 {
+    let symbolic = factorize_symbolic_cholesky(
+        structure(p),
+        Side::Lower,
+        SymmetricOrdering::Custom(faer::perm::PermRef::new_checked(fwd, inv, p.n)),
+        CholeskySymbolicParams {
+            supernodal_flop_ratio_threshold: SupernodalThreshold::FORCE_SIMPLICIAL,
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    let SymbolicCholeskyRaw::Simplicial(s) = symbolic.raw() else {
+        unreachable!()
+    };
+    s.col_ptr()
+        .windows(2)
+        .map(|w| ((w[1] - w[0]) as f64).powi(2))
+        .sum()
+}
+
+#[test]
+fn orderings_are_permutations_with_the_dense_equations_last() {
+    // The benchmark disc's ring, 6 × 64 × 8 hexahedra: the size of one lumbar disc.
+    let (pattern, _, dense) = disc_tangent(AnnulusSettings::default(), false);
+    let mut counts = Vec::new();
+    for kind in [OrderingKind::Amd, OrderingKind::NestedDissection] {
+        let (fwd, inv) = fill_ordering(structure(&pattern), kind);
+        assert_eq!(fwd.len(), pattern.n);
+        for (new, &old) in fwd.iter().enumerate() {
+            assert_eq!(inv[old], new, "{kind:?}: not a permutation");
+        }
+        assert_eq!(
+            fwd[pattern.n - 2..],
+            dense,
+            "{kind:?}: dense equations not last"
+        );
+        counts.push(flops(&pattern, &fwd, &inv));
+    }
+    println!(
+        "{} equations: factorisation flops AMD {:.3e}, nested dissection {:.3e}",
+        pattern.n, counts[0], counts[1]
+    );
+    assert!(
+        counts[1] < 0.9 * counts[0],
+        "nested dissection should cut the flops on the ring: {counts:?}"
+    );
+}
+
+#[test]
+fn ldlt_solves_the_quasi_definite_system_with_one_negative_pivot() {
+    let (pattern, values, _) = disc_tangent(coarse(), true);
+    let x_true: Vec<f64> = (0..pattern.n)
+        .map(|j| (1.0 + (j % 7) as f64) / (1.0 + j as f64).sqrt())
+        .collect();
+    let b = mul(&pattern, &values, &x_true);
+    let mut solver = LinearSolver::new();
+    let mut x = b.clone();
+    solver.solve(&pattern, &values, &mut x).unwrap();
+    assert_eq!(solver.lu_fallbacks, 0);
+    let r: Vec<f64> = mul(&pattern, &values, &x)
+        .iter()
+        .zip(&b)
+        .map(|(p, q)| p - q)
+        .collect();
+    let e: Vec<f64> = x.iter().zip(&x_true).map(|(p, q)| p - q).collect();
+    println!(
+        "residual {:.1e}, error {:.1e}",
+        norm(&r) / norm(&b),
+        norm(&e) / norm(&x_true)
+    );
+    assert!(norm(&r) < 1e-12 * norm(&b));
+    assert!(norm(&e) < 1e-9 * norm(&x_true));
+    assert_eq!(
+        solver.negative_pivots(),
+        Some(1),
+        "one cavity, K positive definite"
+    );
+}
+
+#[test]
+fn single_precision_kept_solve_agrees_to_round_off_and_is_deterministic() {
+    let (pattern, values, _) = disc_tangent(coarse(), true);
+    let b: Vec<f64> = (0..pattern.n)
+        .map(|j| ((j * 37 % 101) as f64 - 50.0) * 0.1)
+        .collect();
+    let solve = |precision| {
+        let mut solver = LinearSolver::new();
+        solver.kept_precision = precision;
+        let mut x = b.clone();
+        solver.solve(&pattern, &values, &mut x).unwrap();
+        let mut kept = b.clone();
+        solver.solve_kept(&mut kept).unwrap();
+        (x, kept)
+    };
+    let (fresh, double) = solve(KeptPrecision::Double);
+    let (_, single) = solve(KeptPrecision::Single);
+    let (_, again) = solve(KeptPrecision::Single);
+    assert_eq!(fresh, double, "the double kept solve repeats the fresh one");
+    assert_eq!(single, again, "bit-identical run to run");
+    let d: Vec<f64> = single.iter().zip(&double).map(|(p, q)| p - q).collect();
+    let r: Vec<f64> = mul(&pattern, &values, &single)
+        .iter()
+        .zip(&b)
+        .map(|(p, q)| p - q)
+        .collect();
+    println!(
+        "single against double: {:.1e}, residual {:.1e}",
+        norm(&d) / norm(&double),
+        norm(&r) / norm(&b)
+    );
+    assert!(norm(&d) < 1e-5 * norm(&double));
+    assert!(norm(&r) < 1e-5 * norm(&b));
+}
