@@ -178,6 +178,12 @@ struct Variant {
     solve32: Vec<f64>,
     x64: Vec<f64>,
     x32: Vec<f64>,
+    /// Factor computed in single precision, its timings and solutions (plain, refined once).
+    f32_factor: Vec<f32>,
+    numeric32: Vec<f64>,
+    refined: Vec<f64>,
+    x32f: Vec<f64>,
+    x32r: Vec<f64>,
 }
 
 impl Variant {
@@ -197,6 +203,7 @@ impl Variant {
             symbolic.factorize_numeric_ldlt_scratch::<f64>(Par::Seq, Default::default()),
             symbolic.solve_in_place_scratch::<f64>(1, Par::Seq),
             symbolic.solve_in_place_scratch::<f32>(1, Par::Seq),
+            symbolic.factorize_numeric_ldlt_scratch::<f32>(Par::Seq, Default::default()),
         ]);
         let len = symbolic.len_val();
         Self {
@@ -211,6 +218,11 @@ impl Variant {
             solve32: Vec::new(),
             x64: Vec::new(),
             x32: Vec::new(),
+            f32_factor: vec![0.0; len],
+            numeric32: Vec::new(),
+            refined: Vec::new(),
+            x32f: Vec::new(),
+            x32r: Vec::new(),
         }
     }
 
@@ -253,6 +265,40 @@ impl Variant {
         );
         self.x32 = x.iter().map(|&v| f64::from(v)).collect();
         self.solve32.push(t.elapsed().as_secs_f64());
+        // Factorisation in single precision, then a solve refined once in double.
+        let values32: Vec<f32> = a.values.iter().map(|&v| v as f32).collect();
+        let matrix32 = SparseColMatRef::new(a.structure(), &values32);
+        let t = Instant::now();
+        self.symbolic
+            .factorize_numeric_ldlt(
+                &mut self.f32_factor,
+                matrix32,
+                Side::Lower,
+                LdltRegularization::default(),
+                Par::Seq,
+                MemStack::new(&mut self.mem),
+                Default::default(),
+            )
+            .expect("numeric f32");
+        self.numeric32.push(t.elapsed().as_secs_f64());
+        let t = Instant::now();
+        let solve32 = |rhs: &[f64], mem: &mut MemBuffer| -> Vec<f64> {
+            let mut x: Vec<f32> = rhs.iter().map(|&v| v as f32).collect();
+            LdltRef::new(&self.symbolic, &self.f32_factor).solve_in_place_with_conj(
+                Conj::No,
+                MatMut::from_column_major_slice_mut(&mut x, a.n, 1),
+                Par::Seq,
+                MemStack::new(mem),
+            );
+            x.iter().map(|&v| f64::from(v)).collect()
+        };
+        let x = solve32(b, &mut self.mem);
+        let kx = a.mul(&x);
+        let r: Vec<f64> = b.iter().zip(&kx).map(|(p, q)| p - q).collect();
+        let dx = solve32(&r, &mut self.mem);
+        self.x32r = x.iter().zip(&dx).map(|(p, q)| p + q).collect();
+        self.refined.push(t.elapsed().as_secs_f64());
+        self.x32f = x;
     }
 }
 
@@ -324,11 +370,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             v.run(&a, &b);
         }
     }
-    println!("| ordering | nnz(L) | flops Σc² | stored (supernodal) | symbolic | numeric LDLᵀ | solve f64 | solve f32 factor | residual f64 | residual f32 | negative pivots |");
-    println!("|---|---|---|---|---|---|---|---|---|---|---|");
+    println!("| ordering | nnz(L) | flops Σc² | stored (supernodal) | symbolic | numeric LDLᵀ | solve f64 | solve f32 factor | residual f64 | residual f32 | negative pivots | numeric LDLᵀ in f32 | its solve + 1 refinement | residual f32 factor, refined |");
+    println!("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|");
     for (v, (nnz, flops)) in variants.into_iter().zip(fills) {
         println!(
-            "| {} | {:.2} M | {:.2} G | {:.2} M | {:.0} ms | {:.0} ms | {:.1} ms | {:.1} ms | {:.1e} | {:.1e} | {} |",
+            "| {} | {:.2} M | {:.2} G | {:.2} M | {:.0} ms | {:.0} ms | {:.1} ms | {:.1} ms | {:.1e} | {:.1e} | {} | {:.0} ms | {:.1} ms | {:.1e}, {:.1e} |",
             v.name,
             nnz as f64 * 1e-6,
             flops * 1e-9,
@@ -339,7 +385,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             1e3 * median(v.solve32.clone()),
             residual(&v.x64),
             residual(&v.x32),
-            negative_pivots(&v.symbolic, &v.l)
+            negative_pivots(&v.symbolic, &v.l),
+            1e3 * median(v.numeric32.clone()),
+            1e3 * median(v.refined.clone()),
+            residual(&v.x32f),
+            residual(&v.x32r),
         );
     }
     Ok(())
