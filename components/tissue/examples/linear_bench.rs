@@ -20,9 +20,10 @@ use faer::sparse::linalg::cholesky::{
 };
 use faer::sparse::linalg::SupernodalThreshold;
 use faer::sparse::{SparseColMatRef, SymbolicSparseColMatRef};
+use faer::traits::{ComplexField, RealField};
 use faer::{Conj, MatMut, Par, Side};
 use spine_tissue::assembly::{Assembler, Request};
-use spine_tissue::benchmark::trunk_flexion_inputs;
+use spine_tissue::benchmark::{median, trunk_flexion_inputs};
 use spine_tissue::lumbar::component::{CoupledLumbar, CoupledSettings};
 use spine_tissue::lumbar::MeshResolution;
 use spine_tissue::model::DofMap;
@@ -87,16 +88,6 @@ impl Matrix {
             }
         }
         y
-    }
-}
-
-fn median(mut v: Vec<f64>) -> f64 {
-    v.sort_by(f64::total_cmp);
-    let n = v.len();
-    if n % 2 == 1 {
-        v[n / 2]
-    } else {
-        0.5 * (v[n / 2 - 1] + v[n / 2])
     }
 }
 
@@ -165,6 +156,64 @@ fn fill(a: &Matrix, ordering: SymmetricOrdering<'_, usize>) -> (usize, f64) {
     (col_ptr[a.n], flops)
 }
 
+/// A custom permutation `(fwd, inv)`, or faer's AMD for `None`.
+fn ordering<'a>(
+    perm: Option<(&'a [usize], &'a [usize])>,
+    n: usize,
+) -> SymmetricOrdering<'a, usize> {
+    match perm {
+        Some((fwd, inv)) => {
+            SymmetricOrdering::Custom(faer::perm::PermRef::new_checked(fwd, inv, n))
+        }
+        None => SymmetricOrdering::Amd,
+    }
+}
+
+/// Numeric LDLᵀ factorisation of `a` into `l` (the precision of `T`), timed (s).
+fn factorize<T: RealField>(
+    symbolic: &SymbolicCholesky<usize>,
+    l: &mut [T],
+    a: SparseColMatRef<'_, usize, T>,
+    mem: &mut MemBuffer,
+) -> f64 {
+    let t = Instant::now();
+    symbolic
+        .factorize_numeric_ldlt(
+            l,
+            a,
+            Side::Lower,
+            LdltRegularization::default(),
+            Par::Seq,
+            MemStack::new(mem),
+            Default::default(),
+        )
+        .expect("numeric");
+    t.elapsed().as_secs_f64()
+}
+
+/// Solves `K x = rhs` with the factor `l` in the precision of `T`; the solution in double
+/// and the time (s).
+fn solve<T: ComplexField>(
+    symbolic: &SymbolicCholesky<usize>,
+    l: &[T],
+    rhs: &[f64],
+    mem: &mut MemBuffer,
+    from: impl Fn(f64) -> T,
+    to: impl Fn(&T) -> f64,
+) -> (Vec<f64>, f64) {
+    let t = Instant::now();
+    let mut x: Vec<T> = rhs.iter().map(|&v| from(v)).collect();
+    let n = x.len();
+    LdltRef::new(symbolic, l).solve_in_place_with_conj(
+        Conj::No,
+        MatMut::from_column_major_slice_mut(&mut x, n, 1),
+        Par::Seq,
+        MemStack::new(mem),
+    );
+    let x: Vec<f64> = x.iter().map(to).collect();
+    (x, t.elapsed().as_secs_f64())
+}
+
 /// One ordering's factor and timings.
 struct Variant {
     name: String,
@@ -188,12 +237,7 @@ struct Variant {
 
 impl Variant {
     fn new(a: &Matrix, name: String, perm: Option<(&[usize], &[usize])>) -> Self {
-        let ordering = match perm {
-            Some((fwd, inv)) => {
-                SymmetricOrdering::Custom(faer::perm::PermRef::new_checked(fwd, inv, a.n))
-            }
-            None => SymmetricOrdering::Amd,
-        };
+        let ordering = ordering(perm, a.n);
         let t = Instant::now();
         let symbolic: SymbolicCholesky<usize> =
             factorize_symbolic_cholesky(a.structure(), Side::Lower, ordering, Default::default())
@@ -229,75 +273,36 @@ impl Variant {
     /// One timed factorisation and one timed solve in each precision of `K x = b`.
     fn run(&mut self, a: &Matrix, b: &[f64]) {
         let matrix = SparseColMatRef::new(a.structure(), &a.values);
-        let t = Instant::now();
-        self.symbolic
-            .factorize_numeric_ldlt(
-                &mut self.l,
-                matrix,
-                Side::Lower,
-                LdltRegularization::default(),
-                Par::Seq,
-                MemStack::new(&mut self.mem),
-                Default::default(),
-            )
-            .expect("numeric");
-        self.numeric.push(t.elapsed().as_secs_f64());
+        let mem = &mut self.mem;
+        self.numeric
+            .push(factorize(&self.symbolic, &mut self.l, matrix, mem));
         for (s, d) in self.l32.iter_mut().zip(&self.l) {
             *s = *d as f32;
         }
-        let t = Instant::now();
-        let mut x = b.to_vec();
-        LdltRef::new(&self.symbolic, &self.l).solve_in_place_with_conj(
-            Conj::No,
-            MatMut::from_column_major_slice_mut(&mut x, a.n, 1),
-            Par::Seq,
-            MemStack::new(&mut self.mem),
-        );
-        self.solve64.push(t.elapsed().as_secs_f64());
+        let (x, t) = solve(&self.symbolic, &self.l, b, mem, |v| v, |v| *v);
         self.x64 = x;
-        let t = Instant::now();
-        let mut x: Vec<f32> = b.iter().map(|&v| v as f32).collect();
-        LdltRef::new(&self.symbolic, &self.l32).solve_in_place_with_conj(
-            Conj::No,
-            MatMut::from_column_major_slice_mut(&mut x, a.n, 1),
-            Par::Seq,
-            MemStack::new(&mut self.mem),
-        );
-        self.x32 = x.iter().map(|&v| f64::from(v)).collect();
-        self.solve32.push(t.elapsed().as_secs_f64());
+        self.solve64.push(t);
+        let (single, double) = (|v: f64| v as f32, |v: &f32| f64::from(*v));
+        let (x, t) = solve(&self.symbolic, &self.l32, b, mem, single, double);
+        self.x32 = x;
+        self.solve32.push(t);
         // Factorisation in single precision, then a solve refined once in double.
         let values32: Vec<f32> = a.values.iter().map(|&v| v as f32).collect();
         let matrix32 = SparseColMatRef::new(a.structure(), &values32);
+        self.numeric32.push(factorize(
+            &self.symbolic,
+            &mut self.f32_factor,
+            matrix32,
+            mem,
+        ));
+        let (x, t0) = solve(&self.symbolic, &self.f32_factor, b, mem, single, double);
         let t = Instant::now();
-        self.symbolic
-            .factorize_numeric_ldlt(
-                &mut self.f32_factor,
-                matrix32,
-                Side::Lower,
-                LdltRegularization::default(),
-                Par::Seq,
-                MemStack::new(&mut self.mem),
-                Default::default(),
-            )
-            .expect("numeric f32");
-        self.numeric32.push(t.elapsed().as_secs_f64());
-        let t = Instant::now();
-        let solve32 = |rhs: &[f64], mem: &mut MemBuffer| -> Vec<f64> {
-            let mut x: Vec<f32> = rhs.iter().map(|&v| v as f32).collect();
-            LdltRef::new(&self.symbolic, &self.f32_factor).solve_in_place_with_conj(
-                Conj::No,
-                MatMut::from_column_major_slice_mut(&mut x, a.n, 1),
-                Par::Seq,
-                MemStack::new(mem),
-            );
-            x.iter().map(|&v| f64::from(v)).collect()
-        };
-        let x = solve32(b, &mut self.mem);
         let kx = a.mul(&x);
         let r: Vec<f64> = b.iter().zip(&kx).map(|(p, q)| p - q).collect();
-        let dx = solve32(&r, &mut self.mem);
+        let t1 = t.elapsed().as_secs_f64();
+        let (dx, t2) = solve(&self.symbolic, &self.f32_factor, &r, mem, single, double);
         self.x32r = x.iter().zip(&dx).map(|(p, q)| p + q).collect();
-        self.refined.push(t.elapsed().as_secs_f64());
+        self.refined.push(t0 + t1 + t2);
         self.x32f = x;
     }
 }
@@ -352,12 +357,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         let perm = kind.map(|k| fill_ordering(a.structure(), k));
         let order_time = t.elapsed().as_secs_f64();
         let p = perm.as_ref().map(|(f, i)| (f.as_slice(), i.as_slice()));
-        let ordering = match p {
-            Some((fwd, inv)) => {
-                SymmetricOrdering::Custom(faer::perm::PermRef::new_checked(fwd, inv, a.n))
-            }
-            None => SymmetricOrdering::Amd,
-        };
+        let ordering = ordering(p, a.n);
         fills.push(fill(&a, ordering));
         let name = kind.map_or("faer AMD".into(), |k| {
             format!("{k:?}, dense last ({:.0} ms)", 1e3 * order_time)
@@ -372,7 +372,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     }
     println!("| ordering | nnz(L) | flops Σc² | stored (supernodal) | symbolic | numeric LDLᵀ | solve f64 | solve f32 factor | residual f64 | residual f32 | negative pivots | numeric LDLᵀ in f32 | its solve + 1 refinement | residual f32 factor, refined |");
     println!("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|");
-    for (v, (nnz, flops)) in variants.into_iter().zip(fills) {
+    for (mut v, (nnz, flops)) in variants.into_iter().zip(fills) {
         println!(
             "| {} | {:.2} M | {:.2} G | {:.2} M | {:.0} ms | {:.0} ms | {:.1} ms | {:.1} ms | {:.1e} | {:.1e} | {} | {:.0} ms | {:.1} ms | {:.1e}, {:.1e} |",
             v.name,
@@ -380,14 +380,14 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             flops * 1e-9,
             v.l.len() as f64 * 1e-6,
             1e3 * v.symbolic_time,
-            1e3 * median(v.numeric.clone()),
-            1e3 * median(v.solve64.clone()),
-            1e3 * median(v.solve32.clone()),
+            1e3 * median(&mut v.numeric),
+            1e3 * median(&mut v.solve64),
+            1e3 * median(&mut v.solve32),
             residual(&v.x64),
             residual(&v.x32),
             negative_pivots(&v.symbolic, &v.l),
-            1e3 * median(v.numeric32.clone()),
-            1e3 * median(v.refined.clone()),
+            1e3 * median(&mut v.numeric32),
+            1e3 * median(&mut v.refined),
             residual(&v.x32f),
             residual(&v.x32r),
         );

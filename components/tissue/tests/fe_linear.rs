@@ -88,6 +88,16 @@ fn norm(v: &[f64]) -> f64 {
     v.iter().map(|x| x * x).sum::<f64>().sqrt()
 }
 
+/// `‖K x − b‖ / ‖b‖`.
+fn relative_residual(p: &Pattern, values: &[f64], x: &[f64], b: &[f64]) -> f64 {
+    let r: Vec<f64> = mul(p, values, x)
+        .iter()
+        .zip(b)
+        .map(|(p, q)| p - q)
+        .collect();
+    norm(&r) / norm(b)
+}
+
 /// Factorisation flops `Σ c_j²` over the column counts of L for a permutation.
 fn flops(p: &Pattern, fwd: &[usize], inv: &[usize]) -> f64 {
     let symbolic = factorize_symbolic_cholesky(
@@ -148,18 +158,10 @@ fn ldlt_solves_the_quasi_definite_system_with_one_negative_pivot() {
     let mut x = b.clone();
     solver.solve(&pattern, &values, &mut x).unwrap();
     assert_eq!(solver.lu_fallbacks, 0);
-    let r: Vec<f64> = mul(&pattern, &values, &x)
-        .iter()
-        .zip(&b)
-        .map(|(p, q)| p - q)
-        .collect();
+    let r = relative_residual(&pattern, &values, &x, &b);
     let e: Vec<f64> = x.iter().zip(&x_true).map(|(p, q)| p - q).collect();
-    println!(
-        "residual {:.1e}, error {:.1e}",
-        norm(&r) / norm(&b),
-        norm(&e) / norm(&x_true)
-    );
-    assert!(norm(&r) < 1e-12 * norm(&b));
+    println!("residual {r:.1e}, error {:.1e}", norm(&e) / norm(&x_true));
+    assert!(r < 1e-12);
     assert!(norm(&e) < 1e-9 * norm(&x_true));
     assert_eq!(
         solver.negative_pivots(),
@@ -189,16 +191,11 @@ fn single_precision_kept_solve_agrees_to_round_off_and_is_deterministic() {
     assert_eq!(fresh, double, "the double kept solve repeats the fresh one");
     assert_eq!(single, again, "bit-identical run to run");
     let d: Vec<f64> = single.iter().zip(&double).map(|(p, q)| p - q).collect();
-    let r: Vec<f64> = mul(&pattern, &values, &single)
-        .iter()
-        .zip(&b)
-        .map(|(p, q)| p - q)
-        .collect();
+    let r = relative_residual(&pattern, &values, &single, &b);
     println!(
-        "single against double: {:.1e}, residual {:.1e}",
-        norm(&d) / norm(&double),
-        norm(&r) / norm(&b)
+        "single against double: {:.1e}, residual {r:.1e}",
+        norm(&d) / norm(&double)
     );
     assert!(norm(&d) < 1e-5 * norm(&double));
-    assert!(norm(&r) < 1e-5 * norm(&b));
+    assert!(r < 1e-5);
 }
