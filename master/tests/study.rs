@@ -276,16 +276,9 @@ fn every_trial_runs_on_its_grid_with_its_parameters() {
 fn report_renders_in_headless_chromium() {
     let dir = tempfile::tempdir().unwrap();
     let scenario = common::outcomes_scenario(dir.path());
-    let registry = Registry::builtin().with(common::OUTCOMES);
-    let system = System::resolve_with(&scenario, &registry).unwrap();
     let out = dir.path().join("out");
-    let outcomes = run_study(&scenario, &system, &out, &StudySettings::default(), &|_| {});
-    let series = StudySeries::read_study(&outcomes, scenario.study.as_ref()).unwrap();
-    let provenance = Provenance {
-        scenario: scenario.file.clone(),
-        inputs: Vec::new(),
-    };
-    let report = write_report(&scenario.name, &provenance, &outcomes, &series, &out).unwrap();
+    common::run_outcomes(&scenario, &out);
+    let report = out.join("report.html");
     let browser = |extra: &[&str]| {
         let profile = tempfile::tempdir().unwrap();
         let out = std::process::Command::new("chromium")
@@ -319,10 +312,10 @@ fn report_renders_in_headless_chromium() {
     let console: Vec<&str> = stderr.lines().filter(|l| l.contains(":CONSOLE")).collect();
     assert!(console.is_empty(), "console messages: {console:#?}");
     let html = String::from_utf8_lossy(&dom.stdout);
-    // Figs. 6 (3), 7 (6), net loads (2), 8 (9), 10 (3), 11 (3)
+    // Figs. 6 (3), 7 (6), net loads (2), 8 (9), 10 (3), 11 (3), connector moments (4)
     assert_eq!(
         html.matches("<svg").count(),
-        26,
+        30,
         "figures in the rendered DOM"
     );
     for (_, title) in spine_master::report::SECTIONS {
