@@ -46,6 +46,8 @@ fn out_dir(tag: &str) -> PathBuf {
 struct Split {
     msk: Duration,
     fe: Duration,
+    /// Of `msk` and `fe`: instantiation and initialization (host start-up included).
+    setup: Duration,
     coupling: Duration,
     other: Duration,
 }
@@ -69,6 +71,7 @@ fn one_trial(
     let mut s = Split::default();
     for c in &report.counters.components {
         let work = c.setup + c.do_step;
+        s.setup += c.setup;
         if c.id == "msk" {
             s.msk += work;
         } else {
@@ -163,8 +166,8 @@ fn trial_bench(runs: usize, warm: bool) {
         if warm { "hosts kept across runs" } else { "hosts started per run" }
     );
     println!(
-        "{:<22} {:>8} {:>8} {:>9} {:>9} {:>9} {:>11}",
-        "", "best", "median", "CPU med", "MSK med", "FE med", "coupl. med"
+        "{:<22} {:>8} {:>8} {:>9} {:>9} {:>9} {:>10} {:>11}",
+        "", "best", "median", "CPU med", "MSK med", "FE med", "setup med", "coupl. med"
     );
     let median = |v: Vec<f64>| best_median(v).1;
     let mut med = [(0.0, 0.0); 2];
@@ -176,9 +179,10 @@ fn trial_bench(runs: usize, warm: bool) {
             median(s.iter().map(|x| f(&x.split).as_secs_f64()).collect())
         };
         println!(
-            "{label:<22} {best:>8.3} {wall:>8.3} {cpu:>9.3} {:>9.3} {:>9.3} {:>11.4}",
+            "{label:<22} {best:>8.3} {wall:>8.3} {cpu:>9.3} {:>9.3} {:>9.3} {:>10.3} {:>11.4}",
             part(&|x| x.msk),
             part(&|x| x.fe),
+            part(&|x| x.setup),
             part(&|x| x.coupling)
         );
         med[k] = (wall, cpu);
