@@ -8,10 +8,10 @@
 mod common;
 
 use spine_api::storage::Table;
-use spine_api::study::{study_parameters, TRIAL_EXTERNAL_LOADS, TRIAL_GRF, TRIAL_MOTION};
+use spine_api::study::{TRIAL_EXTERNAL_LOADS, TRIAL_GRF, TRIAL_MOTION};
 use spine_api::{
-    Causality, ComponentType, Fmi2Result, Instance, InstantiateArgs, ModelDescription,
-    ScalarVariable, Simulator, Status, Variables,
+    ComponentType, Fmi2Result, Instance, InstantiateArgs, ModelDescription, Simulator, Status,
+    Variables,
 };
 use spine_master::registry::Registry;
 use spine_master::study::{run_study, StudySettings, TrialStatus};
@@ -37,22 +37,12 @@ const LAB: ComponentType = ComponentType {
 };
 
 fn description() -> ModelDescription {
-    let mut vars = study_parameters(0);
-    vars.push(ScalarVariable::real(
-        "lumbar",
-        100,
-        Causality::Output,
-        "rad",
-        None,
-    ));
-    vars.push(ScalarVariable::real(
-        "loads",
-        101,
-        Causality::Output,
-        "",
-        None,
-    ));
-    ModelDescription::new("test.lab", "test_lab", "lab study test", vars)
+    common::study_description(
+        "test.lab",
+        "lab study test",
+        &[("lumbar", "rad"), ("loads", "")],
+        Vec::new(),
+    )
 }
 
 #[derive(Default)]

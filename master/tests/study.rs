@@ -5,7 +5,7 @@
 
 mod common;
 
-use spine_api::study::{study_parameters, PARTICIPANT_AMPUTATION, PARTICIPANT_MASS, TRIAL_MOTION};
+use spine_api::study::{PARTICIPANT_AMPUTATION, PARTICIPANT_MASS, TRIAL_MOTION};
 use spine_api::{
     Causality, ComponentType, Fmi2Error, Fmi2Result, Instance, InstantiateArgs, ModelDescription,
     ScalarVariable, Simulator, Status, Variables,
@@ -32,31 +32,14 @@ const TRIAL: ComponentType = ComponentType {
 };
 
 fn description() -> ModelDescription {
-    let mut vars = study_parameters(0);
-    vars.push(ScalarVariable::real(
-        "q",
-        100,
-        Causality::Output,
-        "rad",
-        None,
-    ));
-    vars.push(ScalarVariable::real(
-        "mass",
-        101,
-        Causality::Output,
-        "kg",
-        None,
-    ));
-    vars.push(ScalarVariable::real(
-        "amputated",
-        102,
-        Causality::Output,
-        "",
-        None,
-    ));
     // a per-trial file: written at initialization with the trial's motion path
-    vars.push(ScalarVariable::string_parameter("mark", 103, ""));
-    ModelDescription::new("test.trial", "test_trial", "study runner test", vars)
+    let mark = ScalarVariable::string_parameter("mark", 103, "");
+    common::study_description(
+        "test.trial",
+        "study runner test",
+        &[("q", "rad"), ("mass", "kg"), ("amputated", "")],
+        vec![mark],
+    )
 }
 
 #[derive(Default)]

@@ -81,29 +81,37 @@ pub const OUTCOMES: ComponentType = ComponentType {
 };
 
 fn description() -> ModelDescription {
+    let outputs: Vec<(String, &str)> = outputs().into_iter().map(|(n, u, ..)| (n, u)).collect();
+    let outputs: Vec<(&str, &str)> = outputs.iter().map(|(n, u)| (n.as_str(), *u)).collect();
+    let strength = ScalarVariable::real("strength_factor", 99, Causality::Output, "1", None);
+    study_description(
+        "test.outcomes",
+        "study outcomes test",
+        &outputs,
+        vec![strength],
+    )
+}
+
+/// A test component's model description: the study parameters (`spine_api::study`), then
+/// `outputs` (name, unit) as Real outputs with value references from 100, then `extra`.
+pub fn study_description(
+    name: &str,
+    description: &str,
+    outputs: &[(&str, &str)],
+    extra: Vec<ScalarVariable>,
+) -> ModelDescription {
     let mut vars = study_parameters(0);
-    for (k, (name, unit, _, _)) in outputs().into_iter().enumerate() {
+    for (k, &(output, unit)) in outputs.iter().enumerate() {
         vars.push(ScalarVariable::real(
-            name,
+            output,
             100 + k as u32,
             Causality::Output,
             unit,
             None,
         ));
     }
-    vars.push(ScalarVariable::real(
-        "strength_factor",
-        99,
-        Causality::Output,
-        "1",
-        None,
-    ));
-    ModelDescription::new(
-        "test.outcomes",
-        "test_outcomes",
-        "study outcomes test",
-        vars,
-    )
+    vars.extend(extra);
+    ModelDescription::new(name, name.replace('.', "_"), description, vars)
 }
 
 /// One column of a trial's motion file, linearly interpolated in time (the test components'
