@@ -6,8 +6,10 @@
 //! the timing, as in the solver.
 //!
 //! `cargo run --release -p spine-tissue --example assembly_bench [-- REPEATS [coarse|full] [POINTS]]`
-//! (default 20 repeats of each, full mesh, 3 points). Prints the medians in ms and a checksum
-//! of the residual and of the matrix values (so that two builds can be compared).
+//! (default 20 repeats of each, full mesh, 3 points). Prints the medians in ms of the wall time
+//! and of the thread's CPU time (which leaves out the waits for a core on a shared machine),
+//! and a checksum of the residual and of the matrix values (so that two builds can be
+//! compared).
 
 use spine_tissue::assembly::{Assembler, Request};
 use spine_tissue::benchmark::trunk_flexion_inputs;
@@ -16,6 +18,41 @@ use spine_tissue::lumbar::MeshResolution;
 use spine_tissue::model::DofMap;
 use spine_tissue::solver::NewtonSettings;
 use std::time::Instant;
+
+/// CPU time (s) the calling thread has run (`CLOCK_THREAD_CPUTIME_ID`; `None` off 64-bit
+/// Linux). Unlike the wall time it leaves out the time the thread waits for a core, which
+/// on a shared machine is most of the noise.
+#[cfg(all(target_os = "linux", target_pointer_width = "64"))]
+fn thread_cpu_time() -> Option<f64> {
+    #[repr(C)]
+    struct Timespec {
+        sec: i64,
+        nsec: i64,
+    }
+    unsafe extern "C" {
+        fn clock_gettime(clock: i32, tp: *mut Timespec) -> i32;
+    }
+    const CLOCK_THREAD_CPUTIME_ID: i32 = 3;
+    let mut t = Timespec { sec: 0, nsec: 0 };
+    // SAFETY: clock_gettime (libc, linked by std) writes one timespec into `t`.
+    let rc = unsafe { clock_gettime(CLOCK_THREAD_CPUTIME_ID, &mut t) };
+    (rc == 0).then_some(t.sec as f64 + 1e-9 * t.nsec as f64)
+}
+
+#[cfg(not(all(target_os = "linux", target_pointer_width = "64")))]
+fn thread_cpu_time() -> Option<f64> {
+    None
+}
+
+/// Wall and thread CPU time (s) of `f`.
+fn timed<T>(f: impl FnOnce() -> T) -> (T, f64, Option<f64>) {
+    let cpu = thread_cpu_time();
+    let start = Instant::now();
+    let out = f();
+    let wall = start.elapsed().as_secs_f64();
+    let cpu = cpu.zip(thread_cpu_time()).map(|(a, b)| b - a);
+    (out, wall, cpu)
+}
 
 fn median(v: &mut [f64]) -> f64 {
     v.sort_by(f64::total_cmp);
@@ -61,25 +98,38 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     };
     let (first, _) = assembler.assemble(model, &dofs, state, tangent)?;
     assembler.recycle(first);
-    let (mut t_res, mut t_tan) = (Vec::new(), Vec::new());
+    // Wall and CPU times of the residual-only and of the tangent assemblies.
+    let mut times: [(Vec<f64>, Vec<f64>); 2] = Default::default();
     let (mut check_r, mut check_k) = (0.0, 0.0);
     for _ in 0..repeats {
-        let start = Instant::now();
-        let (a, _) = assembler.assemble(model, &dofs, state, residual)?;
-        t_res.push(start.elapsed().as_secs_f64());
+        let (a, wall, cpu) = timed(|| assembler.assemble(model, &dofs, state, residual));
+        let (a, _) = a?;
+        times[0].0.push(wall);
+        times[0].1.extend(cpu);
         check_r = a.residual.iter().map(|v| v.abs()).sum::<f64>();
-        let start = Instant::now();
-        let (a, _) = assembler.assemble(model, &dofs, state, tangent)?;
-        t_tan.push(start.elapsed().as_secs_f64());
+        let (a, wall, cpu) = timed(|| assembler.assemble(model, &dofs, state, tangent));
+        let (a, _) = a?;
+        times[1].0.push(wall);
+        times[1].1.extend(cpu);
         check_k = a.values.iter().map(|v| v.abs()).sum::<f64>();
         assembler.recycle(a);
     }
+    let [(mut res_wall, mut res_cpu), (mut tan_wall, mut tan_cpu)] = times;
+    let cpu = |v: &mut Vec<f64>| {
+        if v.is_empty() {
+            "n/a".to_string()
+        } else {
+            format!("{:.2}", 1e3 * median(v))
+        }
+    };
     println!(
-        "{} hexahedra, {} equations, {repeats} repeats: residual {:.2} ms, residual + tangent {:.2} ms (medians, one thread); checksums |r|_1 = {check_r:.15e}, |K|_1 = {check_k:.15e}",
+        "{} hexahedra, {} equations, {repeats} repeats (medians, one thread, ms wall / thread CPU): residual {:.2} / {}, residual + tangent {:.2} / {}; checksums |r|_1 = {check_r:.15e}, |K|_1 = {check_k:.15e}",
         model.elements.len(),
         dofs.n_equations(),
-        1e3 * median(&mut t_res),
-        1e3 * median(&mut t_tan),
+        1e3 * median(&mut res_wall),
+        cpu(&mut res_cpu),
+        1e3 * median(&mut tan_wall),
+        cpu(&mut tan_cpu),
     );
     Ok(())
 }

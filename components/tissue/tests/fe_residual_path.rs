@@ -11,7 +11,7 @@ use spine_tissue::assembly::{Assembler, Request};
 use spine_tissue::element::gauss::CUBE_2X2X2;
 use spine_tissue::element::hex8::shape_derivatives;
 use spine_tissue::element::mean_dilatation::{
-    evaluate_into, ElementInput, ElementResponse, Outputs,
+    evaluate_into, reference_gradients, ElementInput, ElementResponse, Outputs,
 };
 use spine_tissue::element::VolumetricTreatment;
 use spine_tissue::material::{fibre_pair, Hgo, HgoParams, Hyperelastic, LocalFrame, NeoHookean};
@@ -93,7 +93,7 @@ fn residual_only_element_force_is_bitwise_the_full_one_and_the_old_formula() {
         ] {
             let input = ElementInput {
                 element: 0,
-                x0: &x0,
+                reference: &reference_gradients(0, &x0).unwrap(),
                 x: &x,
                 material,
                 fibres,

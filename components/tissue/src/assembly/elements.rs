@@ -9,7 +9,9 @@
 use super::scatter::ElementScatter;
 use super::sink::{Kin, Sink};
 use super::AssemblyError;
-use crate::element::mean_dilatation::{evaluate_into, ElementInput, ElementResponse, Outputs};
+use crate::element::mean_dilatation::{
+    evaluate_into, ElementInput, ElementResponse, Outputs, ReferenceGradients,
+};
 use crate::model::{Model, State};
 use nalgebra::Vector3;
 use std::sync::Mutex;
@@ -17,6 +19,7 @@ use std::sync::Mutex;
 fn evaluate_range(
     model: &Model,
     state: &State,
+    reference: &[ReferenceGradients],
     first: usize,
     out: &mut [ElementResponse],
     outputs: Outputs,
@@ -24,11 +27,13 @@ fn evaluate_range(
     for (k, response) in out.iter_mut().enumerate() {
         let e = first + k;
         let el = &model.elements[e];
-        let x0: [Vector3<f64>; 8] = el.nodes.map(|a| model.nodes[a].coords);
-        let x: [Vector3<f64>; 8] = el.nodes.map(|a| state.position(model, a));
+        let mut x = [Vector3::zeros(); 8];
+        for (xa, &a) in x.iter_mut().zip(&el.nodes) {
+            *xa = state.position(model, a);
+        }
         let input = ElementInput {
             element: e,
-            x0: &x0,
+            reference: &reference[e],
             x: &x,
             material: model.materials[el.material].as_ref(),
             fibres: &el.fibres,
@@ -45,17 +50,28 @@ const BATCH_SEQUENTIAL: usize = 32;
 /// Elements per evaluation batch and thread on several threads (fewer thread start-ups).
 const BATCH_PER_THREAD: usize = 384;
 
-/// Adds every element's internal force, and with the tangent its tangent and energy, evaluating on `threads` threads
-/// into `buffers` (kept for the next call). Elements are taken in batches: the threads
-/// evaluate one batch in parallel, then it is scattered in element order.
+/// What the assembler keeps for the elements of the current mesh and pattern.
+#[derive(Debug, Clone, Copy)]
+pub struct Tables<'a> {
+    /// Reference gradients of every element (in element order).
+    pub reference: &'a [ReferenceGradients],
+    /// Value-array positions of the element tangents for the current pattern, if built.
+    pub scatter: Option<&'a ElementScatter>,
+}
+
+/// Adds every element's internal force, and with the tangent its tangent and energy,
+/// evaluating on `threads` threads into `buffers` (kept for the next call). Elements are
+/// taken in batches: the threads evaluate one batch in parallel, then it is scattered in
+/// element order.
 pub fn assemble(
     model: &Model,
     state: &State,
+    tables: Tables<'_>,
     sink: &mut Sink<'_>,
     threads: usize,
     buffers: &mut Vec<ElementResponse>,
-    scatter: Option<&ElementScatter>,
 ) -> Result<(), AssemblyError> {
+    let Tables { reference, scatter } = tables;
     let tangent = sink.wants_tangent();
     // A residual-only assembly (most of a Newton solve) needs neither ℂ nor the energy.
     let outputs = Outputs {
@@ -74,7 +90,7 @@ pub fn assemble(
     let mut kins = [Kin::Ground; 8];
     for first in (0..n).step_by(batch) {
         let out = &mut buffers[..batch.min(n - first)];
-        evaluate_batch(model, state, first, out, outputs, threads)?;
+        evaluate_batch(model, state, reference, first, out, outputs, threads)?;
         for (k, r) in out.iter().enumerate() {
             let e = first + k;
             for (i, &a) in model.elements[e].nodes.iter().enumerate() {
@@ -103,13 +119,14 @@ const CHUNK: usize = 16;
 fn evaluate_batch(
     model: &Model,
     state: &State,
+    reference: &[ReferenceGradients],
     first: usize,
     out: &mut [ElementResponse],
     outputs: Outputs,
     threads: usize,
 ) -> Result<(), AssemblyError> {
     if threads <= 1 {
-        return evaluate_range(model, state, first, out, outputs);
+        return evaluate_range(model, state, reference, first, out, outputs);
     }
     let work = Mutex::new(out.chunks_mut(CHUNK).enumerate());
     // Returns the first error met, with the first element of its chunk.
@@ -123,7 +140,8 @@ fn evaluate_batch(
                 return Ok(());
             };
             let start = first + c * CHUNK;
-            evaluate_range(model, state, start, part, outputs).map_err(|e| (start, e))?;
+            evaluate_range(model, state, reference, start, part, outputs)
+                .map_err(|e| (start, e))?;
         }
     };
     let results: Vec<Result<(), (usize, AssemblyError)>> = std::thread::scope(|scope| {

@@ -12,6 +12,7 @@ pub mod elements;
 pub mod ligaments;
 pub mod loads;
 pub mod pattern;
+pub mod reference;
 pub mod scatter;
 pub mod sink;
 pub mod structure;
@@ -22,6 +23,8 @@ pub use sink::{Kin, Sink};
 
 use crate::element::{ElementError, ElementResponse};
 use crate::model::{DofMap, Model, State};
+use elements::Tables;
+use reference::ReferenceTable;
 use scatter::ElementScatter;
 
 /// Errors raised during assembly.
@@ -69,12 +72,13 @@ pub struct Assembly {
     pub energy: f64,
 }
 
-/// Assembler: keeps the sparsity pattern, the element scatter positions for it and the
-/// element response buffers across calls.
+/// Assembler: keeps the sparsity pattern, the element scatter positions for it, the
+/// elements' reference gradients and the element response buffers across calls.
 #[derive(Debug, Clone)]
 pub struct Assembler {
     pattern: Option<Pattern>,
     scatter: Option<ElementScatter>,
+    reference: ReferenceTable,
     buffers: Vec<ElementResponse>,
     /// A matrix value array handed back by [`Assembler::recycle`].
     spare_values: Vec<f64>,
@@ -102,6 +106,7 @@ impl Assembler {
         Self {
             pattern: None,
             scatter: None,
+            reference: ReferenceTable::default(),
             buffers: Vec::new(),
             spare_values: Vec::new(),
             threads: threads.max(1),
@@ -141,6 +146,7 @@ impl Assembler {
         request: Request<'_>,
     ) -> Result<(Assembly, bool), AssemblyError> {
         let threads = self.threads;
+        let reference = self.reference.update(model)?;
         let mut rebuilt = false;
         if request.tangent && self.pattern.is_none() {
             // First tangent: the pattern from the connectivity, then the fast path below.
@@ -153,15 +159,18 @@ impl Assembler {
             if let Some(pattern) = &self.pattern {
                 let buffer = std::mem::take(&mut self.spare_values);
                 let mut sink = Sink::with_buffer(dofs, Some(pattern), request, buffer);
-                let scatter = self.scatter.as_ref();
+                let tables = Tables {
+                    reference,
+                    scatter: self.scatter.as_ref(),
+                };
                 run(
                     model,
                     dofs,
                     state,
                     &mut sink,
+                    tables,
                     threads,
                     &mut self.buffers,
-                    scatter,
                 )?;
                 if !sink.missed() {
                     return Ok((sink.finish(), rebuilt));
@@ -170,14 +179,18 @@ impl Assembler {
             let mut sink = Sink::new(dofs, None, request);
             // The lower triangle of a free 24 × 24 element block, per element.
             sink.reserve_entries(model.elements.len() * 300);
+            let tables = Tables {
+                reference,
+                scatter: None,
+            };
             run(
                 model,
                 dofs,
                 state,
                 &mut sink,
+                tables,
                 threads,
                 &mut self.buffers,
-                None,
             )?;
             let (assembly, pattern) = sink.finish_with_pattern();
             self.scatter = ElementScatter::build(model, dofs, &pattern);
@@ -185,14 +198,18 @@ impl Assembler {
             Ok((assembly, true))
         } else {
             let mut sink = Sink::new(dofs, self.pattern.as_ref(), request);
+            let tables = Tables {
+                reference,
+                scatter: None,
+            };
             run(
                 model,
                 dofs,
                 state,
                 &mut sink,
+                tables,
                 threads,
                 &mut self.buffers,
-                None,
             )?;
             Ok((sink.finish(), false))
         }
@@ -204,11 +221,11 @@ fn run(
     dofs: &DofMap,
     state: &State,
     sink: &mut Sink<'_>,
+    tables: Tables<'_>,
     threads: usize,
     buffers: &mut Vec<ElementResponse>,
-    scatter: Option<&ElementScatter>,
 ) -> Result<(), AssemblyError> {
-    elements::assemble(model, state, sink, threads, buffers, scatter)?;
+    elements::assemble(model, state, tables, sink, threads, buffers)?;
     run_others(model, dofs, state, sink)
 }
 

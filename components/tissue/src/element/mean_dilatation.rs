@@ -86,8 +86,12 @@ pub struct ElementResponse {
     pub volume: f64,
 }
 
-/// Reference gradients `∇₀N_a` and weight `dV` (mm³) at one Gauss point.
+/// Reference gradients `∇₀N_a` (1/mm) and weight `dV` (mm³) at one Gauss point.
 type GaussGradients = ([Vector3<f64>; 8], f64);
+
+/// The reference gradients and weights at the eight Gauss points of an element: all that
+/// the evaluation needs of the reference geometry, so an assembler computes it once per mesh.
+pub type ReferenceGradients = [GaussGradients; 8];
 
 /// Checks the reference geometry of element `element` with reference node positions `x0` (mm):
 /// `det ∂X/∂ξ > 0` at every Gauss point (not inverted, not degenerate).
@@ -98,11 +102,12 @@ pub fn check_reference_geometry(
     reference_gradients(element, x0).map(|_| ())
 }
 
-/// Reference gradients `∇₀N_a` and weights `dV` at the Gauss points.
-fn reference_gradients(
+/// Reference gradients `∇₀N_a` and weights `dV` at the Gauss points of element `element`
+/// with reference node positions `x0` (mm, global frame).
+pub fn reference_gradients(
     element: usize,
     x0: &[Vector3<f64>; 8],
-) -> Result<[GaussGradients; 8], ElementError> {
+) -> Result<ReferenceGradients, ElementError> {
     let mut out = [([Vector3::zeros(); 8], 0.0); 8];
     for (g, dn) in CUBE_2X2X2_DERIVATIVES.iter().enumerate() {
         let dn = dn.map(Vector3::from);
@@ -158,7 +163,7 @@ pub fn evaluate(
     let mut out = ElementResponse::zeros();
     let input = ElementInput {
         element,
-        x0,
+        reference: &reference_gradients(element, x0)?,
         x,
         material,
         fibres,
@@ -190,8 +195,8 @@ impl ElementResponse {
 pub struct ElementInput<'a> {
     /// Element index, only used in error messages.
     pub element: usize,
-    /// Reference nodal coordinates (mm, global frame).
-    pub x0: &'a [Vector3<f64>; 8],
+    /// Reference gradients and weights ([`reference_gradients`]).
+    pub reference: &'a ReferenceGradients,
     /// Current nodal coordinates (mm, global frame).
     pub x: &'a [Vector3<f64>; 8],
     /// Material law.
@@ -223,13 +228,12 @@ pub fn evaluate_into(
 ) -> Result<(), ElementError> {
     let ElementInput {
         element,
-        x0,
+        reference: gauss,
         x,
         material,
         fibres,
         treatment,
     } = *input;
-    let gauss = reference_gradients(element, x0)?;
     let mut energy = 0.0;
     let mut volume = 0.0;
     let mut current_volume = 0.0;
@@ -299,7 +303,7 @@ pub fn evaluate_into(
         add_tangent(
             &mut out.stiffness,
             treatment,
-            &gauss,
+            gauss,
             &kin,
             &stress,
             &elasticity,
@@ -321,7 +325,7 @@ pub fn evaluate_into(
 fn add_tangent(
     k: &mut ElementMatrix,
     treatment: VolumetricTreatment,
-    gauss: &[GaussGradients; 8],
+    gauss: &ReferenceGradients,
     kin: &[(Matrix3<f64>, Matrix3<f64>, f64); 8],
     stress: &[Matrix3<f64>; 8],
     elasticity: &[Matrix6<f64>; 8],

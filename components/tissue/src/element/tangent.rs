@@ -58,9 +58,16 @@ impl Default for TangentBlocks {
     }
 }
 
-/// The columns `∇₀N_·,J` (J = 0, 1, 2) of `G`.
+/// The columns `∇₀N_·,J` (J = 0, 1, 2) of `G` (plain loops: `array::from_fn` closures are
+/// not always inlined in this hot path).
 fn columns(v: &[Vector3<f64>; 8]) -> [Nodal; 3] {
-    std::array::from_fn(|j| std::array::from_fn(|a| v[a][j]))
+    let mut g = [[0.0; 8]; 3];
+    for (a, va) in v.iter().enumerate() {
+        for (j, gj) in g.iter_mut().enumerate() {
+            gj[a] = va[j];
+        }
+    }
+    g
 }
 
 /// `𝔸⁽ⁱᵏ⁾ dV` (N·mm, 3 × 3 over J, L) for the six pairs of [`PAIRS`].
@@ -81,8 +88,8 @@ fn elasticity_blocks(t: &GaussTerms<'_>) -> [[[f64; 3]; 3]; 6] {
         }
     }
     let fit = t.f_inv_t;
-    PAIRS.map(|(i, k)| {
-        let mut a = [[0.0; 3]; 3];
+    let mut blocks = [[[0.0; 3]; 3]; 6];
+    for (a, &(i, k)) in blocks.iter_mut().zip(&PAIRS) {
         for (jj, row) in a.iter_mut().enumerate() {
             for (ll, v) in row.iter_mut().enumerate() {
                 let qij = &q[i][jj];
@@ -95,8 +102,8 @@ fn elasticity_blocks(t: &GaussTerms<'_>) -> [[[f64; 3]; 3]; 6] {
                     - t.w_ba * fit[(i, ll)] * fit[(k, jj)];
             }
         }
-        a
-    })
+    }
+    blocks
 }
 
 impl TangentBlocks {
@@ -112,11 +119,12 @@ impl TangentBlocks {
         let g = columns(t.grads);
         for (block, a4) in self.blocks.iter_mut().zip(elasticity_blocks(t)) {
             // h[L] = Σ_J G[·, J] 𝔸_JL (8 × 3).
-            let h: [Nodal; 3] = std::array::from_fn(|ll| {
-                std::array::from_fn(|a| {
-                    g[0][a] * a4[0][ll] + g[1][a] * a4[1][ll] + g[2][a] * a4[2][ll]
-                })
-            });
+            let mut h = [[0.0; 8]; 3];
+            for (ll, hl) in h.iter_mut().enumerate() {
+                for (a, v) in hl.iter_mut().enumerate() {
+                    *v = g[0][a] * a4[0][ll] + g[1][a] * a4[1][ll] + g[2][a] * a4[2][ll];
+                }
+            }
             // K[·, b] += Σ_L h[L] G[b, L].
             for (b, column) in block.iter_mut().enumerate() {
                 let (g0, g1, g2) = (g[0][b], g[1][b], g[2][b]);

@@ -29,22 +29,36 @@ pub struct Isochoric {
     pub c_bar: Matrix3<f64>,
     /// `Ī1 = tr C̄`.
     pub i1: f64,
-    /// `C⁻¹`; NaN for a singular C (J = 0 has no admissible stress, the caller detects it).
+    /// `C⁻¹`; NaN unless det C > 0 (no admissible stress then: the caller detects it).
     pub c_inv: Matrix3<f64>,
 }
 
 impl Isochoric {
-    /// The quantities of `c` (det C > 0 expected).
+    /// The quantities of `c` (symmetric, det C > 0 expected).
     pub fn new(c: &Matrix3<f64>) -> Self {
-        let det_c = c.determinant().max(0.0);
+        // C⁻¹ = adj C / det C by the cofactors of the symmetric C.
+        let (c00, c11, c22) = (c[(0, 0)], c[(1, 1)], c[(2, 2)]);
+        let (c01, c12, c02) = (c[(0, 1)], c[(1, 2)], c[(0, 2)]);
+        let a00 = c11 * c22 - c12 * c12;
+        let a01 = c02 * c12 - c01 * c22;
+        let a02 = c01 * c12 - c02 * c11;
+        let det_c = c00 * a00 + c01 * a01 + c02 * a02;
+        let c_inv = if det_c > 0.0 && det_c.is_finite() {
+            let a11 = c00 * c22 - c02 * c02;
+            let a12 = c01 * c02 - c00 * c12;
+            let a22 = c00 * c11 - c01 * c01;
+            Matrix3::new(a00, a01, a02, a01, a11, a12, a02, a12, a22) / det_c
+        } else {
+            Matrix3::repeat(f64::NAN)
+        };
+        let det_c = det_c.max(0.0);
         // The one cube root of the point (libm's cbrt is a visible cost of the assembly).
-        let root = det_c.cbrt();
-        let c_bar = c / root;
-        let c_inv = c.try_inverse().unwrap_or_else(|| Matrix3::repeat(f64::NAN));
+        let j23 = 1.0 / det_c.cbrt();
+        let c_bar = c * j23;
         Self {
             c: *c,
             j: det_c.sqrt(),
-            j23: 1.0 / root,
+            j23,
             c_bar,
             i1: c_bar.trace(),
             c_inv,
