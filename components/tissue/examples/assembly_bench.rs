@@ -12,7 +12,7 @@
 //! compared).
 
 use spine_tissue::assembly::{Assembler, Request};
-use spine_tissue::benchmark::trunk_flexion_inputs;
+use spine_tissue::benchmark::{median, trunk_flexion_inputs};
 use spine_tissue::lumbar::component::{CoupledLumbar, CoupledSettings};
 use spine_tissue::lumbar::MeshResolution;
 use spine_tissue::model::DofMap;
@@ -52,16 +52,6 @@ fn timed<T>(f: impl FnOnce() -> T) -> (T, f64, Option<f64>) {
     let wall = start.elapsed().as_secs_f64();
     let cpu = cpu.zip(thread_cpu_time()).map(|(a, b)| b - a);
     (out, wall, cpu)
-}
-
-fn median(v: &mut [f64]) -> f64 {
-    v.sort_by(f64::total_cmp);
-    let n = v.len();
-    if n % 2 == 1 {
-        v[n / 2]
-    } else {
-        0.5 * (v[n / 2 - 1] + v[n / 2])
-    }
 }
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {

@@ -12,21 +12,11 @@
 //! 1e-6; CalculiX's defaults are 0.005 and 0.01; `--full-newton`: a fresh tangent every
 //! iteration instead of the component's default, the kept tangent of modified Newton).
 
-use spine_tissue::benchmark::trunk_flexion_inputs;
+use spine_tissue::benchmark::{median, trunk_flexion_inputs};
 use spine_tissue::lumbar::component::{CoupledLumbar, CoupledSettings};
 use spine_tissue::lumbar::MeshResolution;
 use spine_tissue::solver::{NewtonSettings, TangentReuse};
 use std::time::Instant;
-
-fn median(v: &mut [f64]) -> f64 {
-    v.sort_by(f64::total_cmp);
-    let n = v.len();
-    if n % 2 == 1 {
-        v[n / 2]
-    } else {
-        0.5 * (v[n / 2 - 1] + v[n / 2])
-    }
-}
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let all: Vec<String> = std::env::args().skip(1).collect();

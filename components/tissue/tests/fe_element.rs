@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::{block, block_mapped, neo_hookean_uniaxial};
+use common::{block, block_mapped, distorted_hexahedron, neo_hookean_uniaxial};
 use nalgebra::{Matrix3, Point3, Vector3};
 use spine_tissue::element::mean_dilatation::{evaluate, gauss_point_states};
 use spine_tissue::element::VolumetricTreatment;
@@ -114,16 +114,7 @@ fn cube_mesh_uniaxial_stretch_matches_closed_form() {
 /// central differences of the internal force.
 #[test]
 fn element_tangent_matches_finite_differences() {
-    let x0: [Vector3<f64>; 8] = [
-        Vector3::new(0.0, 0.0, 0.0),
-        Vector3::new(1.1, 0.1, 0.0),
-        Vector3::new(1.0, 1.2, 0.1),
-        Vector3::new(-0.1, 0.9, 0.0),
-        Vector3::new(0.1, 0.0, 1.0),
-        Vector3::new(1.0, -0.1, 1.1),
-        Vector3::new(1.2, 1.0, 0.9),
-        Vector3::new(0.0, 1.1, 1.2),
-    ];
+    let x0 = distorted_hexahedron();
     let mut x = x0;
     for (a, p) in x.iter_mut().enumerate() {
         let s = a as f64;

@@ -5,7 +5,7 @@
 
 mod common;
 
-use common::block;
+use common::{block, distorted_hexahedron};
 use nalgebra::{Matrix3, Point3, UnitQuaternion, Vector3};
 use spine_tissue::assembly::{Assembler, Request};
 use spine_tissue::element::gauss::CUBE_2X2X2;
@@ -21,16 +21,7 @@ use std::sync::Arc;
 
 /// A distorted hexahedron and a large deformation of it that stretches both fibre families.
 fn element() -> ([Vector3<f64>; 8], [Vector3<f64>; 8]) {
-    let x0 = [
-        Vector3::new(0.0, 0.0, 0.0),
-        Vector3::new(1.1, 0.1, 0.0),
-        Vector3::new(1.0, 1.2, 0.1),
-        Vector3::new(-0.1, 0.9, 0.0),
-        Vector3::new(0.1, 0.0, 1.0),
-        Vector3::new(1.0, -0.1, 1.1),
-        Vector3::new(1.2, 1.0, 0.9),
-        Vector3::new(0.0, 1.1, 1.2),
-    ];
+    let x0 = distorted_hexahedron();
     let stretch = Matrix3::new(1.15, 0.1, 0.0, -0.05, 0.95, 0.08, 0.02, 0.0, 1.08);
     let x = std::array::from_fn(|a| {
         let s = a as f64;

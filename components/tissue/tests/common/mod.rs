@@ -1,8 +1,23 @@
 //! Shared helpers for the FE tests: structured block meshes and analytic solutions.
 #![allow(dead_code)]
 
-use nalgebra::Point3;
+use nalgebra::{Point3, Vector3};
 use spine_tissue::model::Model;
+
+/// Reference nodes (mm) of a distorted unit hexahedron, C3D8 order (no face is flat and no
+/// edge is axis-aligned, so that every term of the element formulas is exercised).
+pub fn distorted_hexahedron() -> [Vector3<f64>; 8] {
+    [
+        Vector3::new(0.0, 0.0, 0.0),
+        Vector3::new(1.1, 0.1, 0.0),
+        Vector3::new(1.0, 1.2, 0.1),
+        Vector3::new(-0.1, 0.9, 0.0),
+        Vector3::new(0.1, 0.0, 1.0),
+        Vector3::new(1.0, -0.1, 1.1),
+        Vector3::new(1.2, 1.0, 0.9),
+        Vector3::new(0.0, 1.1, 1.2),
+    ]
+}
 
 /// Node grid of a structured block: `ids[(k * (ny + 1) + j) * (nx + 1) + i]`.
 pub struct Grid {
