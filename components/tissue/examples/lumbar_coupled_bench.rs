@@ -7,13 +7,20 @@
 //! 40° and back, rotations shared over the four levels, erector-spinae-like muscle pairs on
 //! L1–L4 and the T12–L1 load growing with the flexion.
 //!
-//! `cargo run --release -p spine-tissue --example lumbar_coupled_bench [-- POINTS [coarse|full] [THREADS [RTOL CTOL]]] [--full-newton]`
+//! `cargo run --release -p spine-tissue --example lumbar_coupled_bench [-- POINTS [coarse|full] [THREADS [RTOL CTOL]]] [--full-newton] [--ratio=R] [--updates=N] [--iterations=N] [--extrapolation=N] [--verbose]`
 //! (RTOL, CTOL: relative force and displacement-correction tolerances, default the solver's
 //! 1e-6; CalculiX's defaults are 0.005 and 0.01; `--full-newton`: a fresh tangent every
-//! iteration instead of the component's default, the kept tangent of modified Newton).
+//! iteration instead of the component's default, the kept tangent with BFGS updates;
+//! `--ratio`, `--updates`, `--iterations`: the kept tangent's refactorisation ratio, number of
+//! BFGS updates and iterations before a fresh tangent, default `KEPT_RATIO`, `KEPT_UPDATES`
+//! and `KEPT_ITERATIONS`; `--extrapolation`: the number of
+//! past points the start is extrapolated through, default `EXTRAPOLATION_POINTS`, 0 = the
+//! linearised predictor; `--verbose`: every iteration's residuals).
 
 use spine_tissue::benchmark::{median, trunk_flexion_inputs};
-use spine_tissue::lumbar::component::{CoupledLumbar, CoupledSettings};
+use spine_tissue::lumbar::component::{
+    CoupledLumbar, CoupledSettings, EXTRAPOLATION_POINTS, KEPT_ITERATIONS, KEPT_RATIO, KEPT_UPDATES,
+};
 use spine_tissue::lumbar::MeshResolution;
 use spine_tissue::solver::{NewtonSettings, TangentReuse};
 use std::time::Instant;
@@ -21,6 +28,16 @@ use std::time::Instant;
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let all: Vec<String> = std::env::args().skip(1).collect();
     let full_newton = all.iter().any(|a| a == "--full-newton");
+    let verbose = all.iter().any(|a| a == "--verbose");
+    let flag = |name: &str| {
+        all.iter()
+            .find_map(|a| a.strip_prefix(&format!("--{name}=")).map(str::to_string))
+    };
+    let ratio: f64 = flag("ratio").map_or(Ok(KEPT_RATIO), |s| s.parse())?;
+    let updates: usize = flag("updates").map_or(Ok(KEPT_UPDATES), |s| s.parse())?;
+    let iterations: usize = flag("iterations").map_or(Ok(KEPT_ITERATIONS), |s| s.parse())?;
+    let extrapolation: usize =
+        flag("extrapolation").map_or(Ok(EXTRAPOLATION_POINTS), |s| s.parse())?;
     let args: Vec<String> = all.into_iter().filter(|a| !a.starts_with("--")).collect();
     let points: usize = args.first().map_or(Ok(100), |s| s.parse())?;
     let mesh = match args.get(1).map(String::as_str) {
@@ -29,9 +46,15 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     };
     let threads: usize = args.get(2).map_or(Ok(1), |s| s.parse())?;
     let mut defaults = CoupledSettings::default().newton;
-    if full_newton {
-        defaults.tangent = TangentReuse::Never;
-    }
+    defaults.tangent = if full_newton {
+        TangentReuse::Never
+    } else {
+        TangentReuse::Kept {
+            ratio,
+            updates,
+            iterations,
+        }
+    };
     let rtol: f64 = args
         .get(3)
         .map_or(Ok(defaults.force_tolerance), |s| s.parse())?;
@@ -45,12 +68,14 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             threads,
             force_tolerance: rtol,
             displacement_tolerance: ctol,
+            verbose,
             ..defaults
         },
+        extrapolation,
         ..Default::default()
     })?;
     println!(
-        "model: {} hexahedra, {} nodes; build + unloaded equilibrium {:.2} s; {threads} thread(s); tolerances force {rtol} displacement {ctol}; tangent {:?}",
+        "model: {} hexahedra, {} nodes; build + unloaded equilibrium {:.2} s; {threads} thread(s); tolerances force {rtol} displacement {ctol}; tangent {:?}; extrapolation through {extrapolation} points",
         fe.lumbar.model.elements.len(),
         fe.lumbar.model.nodes.len(),
         t0.elapsed().as_secs_f64(),
@@ -64,6 +89,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         Vec::new(),
         Vec::new(),
     );
+    let (mut residuals, mut solves, mut tangents) = (Vec::new(), Vec::new(), 0);
     for k in 0..points {
         let t = k as f64 / (points.max(2) - 1) as f64;
         let theta = 40f64.to_radians() * (std::f64::consts::PI * t).sin().powi(2);
@@ -80,10 +106,24 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         other.push(w - a - l);
         its.push(report.iterations as f64);
         facts.push(report.factorizations as f64);
+        residuals.push(report.residual_assemblies as f64);
+        solves.push(report.kept_solves as f64);
+        tangents += report.tangent_assemblies;
+        if verbose {
+            eprintln!(
+                "point {k}: {:.1} ms, {} iterations, {} residual + {} tangent assemblies, {} kept solves, {} factorisations",
+                1e3 * w,
+                report.iterations,
+                report.residual_assemblies,
+                report.tangent_assemblies,
+                report.kept_solves,
+                report.factorizations
+            );
+        }
     }
     let total: f64 = wall.iter().sum();
     println!(
-        "{points} points: median per point {:.1} ms (assembly {:.1} ms, linear algebra {:.1} ms, other incl. post-processing {:.1} ms), median {} Newton iterations (max {}), {} factorisations in all, total {:.1} s",
+        "{points} points: median per point {:.1} ms (assembly {:.1} ms, linear algebra {:.1} ms, other incl. post-processing {:.1} ms), median {} Newton iterations (max {}), {} factorisations in all, median {} residual-only assemblies and {} kept-factor solves per point; in all {} residual-only and {tangents} tangent assemblies, {} kept-factor solves; mean per point {:.1} ms, total {:.1} s",
         1e3 * median(&mut wall),
         1e3 * median(&mut asm),
         1e3 * median(&mut lin),
@@ -91,6 +131,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         median(&mut its.clone()),
         its.iter().copied().fold(0.0, f64::max),
         facts.iter().sum::<f64>(),
+        median(&mut residuals.clone()),
+        median(&mut solves.clone()),
+        residuals.iter().sum::<f64>(),
+        solves.iter().sum::<f64>(),
+        1e3 * total / points as f64,
         total
     );
     Ok(())

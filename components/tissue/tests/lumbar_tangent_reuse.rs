@@ -1,12 +1,13 @@
-//! Modified Newton with the tangent kept across points (the coupled component's default)
-//! against full Newton: the same outputs to the solver tolerance on the 100-point trunk
+//! Quasi-Newton with the tangent kept across points and the start extrapolated from the points
+//! before (the coupled component's default) against full Newton: the same outputs to the solver tolerance on the 100-point trunk
 //! flexion and on a lateral bending + axial rotation sequence, with far fewer
 //! factorisations; and bit-identical outputs run to run.
 
 use nalgebra::Vector3;
 use spine_tissue::benchmark::trunk_flexion_inputs;
 use spine_tissue::lumbar::component::{
-    CoupledLumbar, CoupledSettings, LevelOutputs, PointInputs, KEPT_RATIO,
+    CoupledLumbar, CoupledSettings, LevelOutputs, PointInputs, KEPT_ITERATIONS, KEPT_RATIO,
+    KEPT_UPDATES,
 };
 use spine_tissue::lumbar::MeshResolution;
 use spine_tissue::solver::{NewtonSettings, TangentReuse};
@@ -105,7 +106,11 @@ fn largest_difference(a: &[[LevelOutputs; 4]], b: &[[LevelOutputs; 4]]) -> (f64,
 
 fn compare(inputs: &[PointInputs], bound: f64) {
     let (full, f_full, i_full) = run(TangentReuse::Never, inputs);
-    let kept = TangentReuse::Kept { ratio: KEPT_RATIO };
+    let kept = TangentReuse::Kept {
+        ratio: KEPT_RATIO,
+        updates: KEPT_UPDATES,
+        iterations: KEPT_ITERATIONS,
+    };
     let (reused, f_kept, i_kept) = run(kept, inputs);
     let (d, at) = largest_difference(&full, &reused);
     eprintln!(
@@ -119,17 +124,17 @@ fn compare(inputs: &[PointInputs], bound: f64) {
     assert!(reused == again, "a second run differs");
 }
 
-/// Achieved 1.0e-4 of scale: the L4–L5 facet force of about 3 N (3.06725 vs 3.06756 N),
+/// Achieved 1.2e-5 of scale: the L4–L5 facet force of about 2.6 N (2.642767 vs 2.642732 N),
 /// where the 1 000 MPa/mm contact penalty turns the correction tolerance (1e-6 of the 2-norm
-/// of the point's increment) into a few 1e-4 N; full Newton ends its last iteration
-/// quadratically closer than a modified Newton iteration (contraction about 0.15 here).
+/// of the point's increment) into a few 1e-5 N; full Newton ends its last iteration
+/// quadratically closer than a quasi-Newton iteration (contraction 0.05–0.3 here).
 #[test]
 fn kept_tangent_matches_full_newton_on_the_flexion_sequence() {
-    compare(&flexion(), 2e-4);
+    compare(&flexion(), 3e-5);
 }
 
-/// Achieved 1.0e-7 of scale.
+/// Achieved 1.5e-7 of scale.
 #[test]
 fn kept_tangent_matches_full_newton_in_lateral_bending_and_axial_rotation() {
-    compare(&lateral_axial(), 1e-6);
+    compare(&lateral_axial(), 3e-7);
 }

@@ -1,11 +1,13 @@
 //! Newton–Raphson solution of load steps with line search and load-step cutback.
 
 pub mod error;
+pub mod guess;
 pub mod line_search;
 pub mod linear;
 pub mod newton;
 pub mod ordering;
 pub mod report;
+pub mod secant;
 pub mod settings;
 
 pub use error::SolveError;

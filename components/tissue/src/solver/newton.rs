@@ -3,15 +3,18 @@
 //! A step moves the model from the loads and prescribed motions reached in the given
 //! [`State`] (warm start) to the targets stored in the [`Model`], in increments of the load
 //! fraction λ. Each increment starts with a linearised predictor that applies the prescribed
-//! increments through the tangent (`K_ff Δq_f = −r − K_fp Δq_p`), then iterates Newton with the
-//! consistent tangent and a line search. A failed increment is halved and retried from the
+//! increments through the tangent (`K_ff Δq_f = −r − K_fp Δq_p`), or at a given guess of the
+//! step's end, then iterates Newton with the consistent tangent (or quasi-Newton on a kept
+//! factorisation, [`TangentReuse`]) and a line search. A failed increment is halved and retried from the
 //! last converged state (cutback); after `max_cutbacks` consecutive cutbacks, or when the
 //! increment would fall below `min_increment` (a limit point: the load cannot be carried
 //! further), the step fails with an error saying at which load fraction, and the state is left
 //! unchanged.
 
+use super::guess::equation_difference;
 use super::line_search::next_step;
 use super::report::{IncrementReport, StepReport};
+use super::secant::Bfgs;
 use super::{LinearSolver, NewtonSettings, SolveError, TangentReuse};
 use crate::assembly::{Assembler, Assembly, Request};
 use crate::model::{Applied, DofKind, DofMap, Model, State};
@@ -29,6 +32,11 @@ pub struct Solver {
     dofs: Option<DofMap>,
     assembly_time: std::time::Duration,
     linear_time: std::time::Duration,
+    residual_assemblies: usize,
+    tangent_assemblies: usize,
+    kept_solves: usize,
+    /// BFGS updates of the kept factor (dropped with it).
+    bfgs: Bfgs,
     /// [`Model::geometry_fingerprint`] of the last model whose element geometry was checked.
     checked_geometry: Option<u64>,
     /// Generalised residual at the last converged increment's state.
@@ -77,10 +85,12 @@ impl Solver {
         self.last_residual.as_deref()
     }
 
-    /// Forgets the kept tangent factorisation (with [`TangentReuse::Kept`] the next step
-    /// starts with a fresh tangent, as after a restored state).
+    /// Forgets the kept tangent factorisation and its BFGS updates (with
+    /// [`TangentReuse::Kept`] the next step starts with a fresh tangent, as after a restored
+    /// state).
     pub fn forget_tangent(&mut self) {
         self.linear.forget_factor();
+        self.bfgs.clear();
     }
 
     /// Solves one load step from `state` to the model's targets; on success `state` holds the
@@ -89,6 +99,21 @@ impl Solver {
         &mut self,
         model: &Model,
         state: &mut State,
+    ) -> Result<StepReport, SolveError> {
+        self.solve_step_from(model, state, None)
+    }
+
+    /// [`Solver::solve_step`], with the Newton iterations of the step's first increment (when
+    /// it is the whole step) starting at `guess` (a state of the same model near the step's
+    /// end, e.g. extrapolated from the converged states before; its prescribed values are set
+    /// to the targets) instead of at `state` with the linearised predictor. The correction
+    /// test still measures against the whole increment from `state`. If the increment fails
+    /// from the guess, it is retried from `state` with fresh tangents before a cutback.
+    pub fn solve_step_from(
+        &mut self,
+        model: &Model,
+        state: &mut State,
+        guess: Option<&State>,
     ) -> Result<StepReport, SolveError> {
         let t0 = Instant::now();
         self.last_residual = None;
@@ -102,10 +127,14 @@ impl Solver {
         model.validate_with(self.checked_geometry != Some(geometry))?;
         self.checked_geometry = Some(geometry);
         state.check(model)?;
+        if let Some(g) = guess {
+            g.check(model)?;
+        }
         let dofs = DofMap::new(model)?;
         if self.dofs.as_ref() != Some(&dofs) {
             self.assembler.reset();
             self.linear.forget_factor();
+            self.bfgs.clear();
             self.dofs = Some(dofs.clone());
         }
         let start = state.applied.resized(model);
@@ -115,6 +144,9 @@ impl Solver {
         let mut report = StepReport::default();
         self.assembly_time = Default::default();
         self.linear_time = Default::default();
+        self.residual_assemblies = 0;
+        self.tangent_assemblies = 0;
+        self.kept_solves = 0;
         let n0 = self.linear.numeric_count;
         let s0 = self.linear.symbolic_count;
         let lu0 = self.linear.lu_fallbacks;
@@ -132,17 +164,24 @@ impl Solver {
             let applied = Applied::interpolate(&start, &target, end);
             let kept = matches!(self.settings.tangent, TangentReuse::Kept { .. })
                 && self.linear.has_factor();
+            let from_guess = guess.filter(|_| lambda == 0.0 && end == 1.0);
             let (mut result, mut inc) =
-                self.increment(model, &dofs, &current, applied.clone(), kept);
+                self.increment(model, &dofs, &current, applied.clone(), kept, from_guess);
             inc.lambda_start = lambda;
             inc.lambda_end = end;
             report.iterations += inc.iterations;
-            if kept {
+            if kept || from_guess.is_some() {
                 if let Err(reason) = &result {
-                    // The kept tangent was too far off: once more with fresh tangents.
-                    inc.failure = Some(format!("with the kept tangent: {reason}"));
+                    // The kept tangent or the guess was too far off: once more from the
+                    // converged state with fresh tangents.
+                    let with = if from_guess.is_some() {
+                        "from the guess"
+                    } else {
+                        "with the kept tangent"
+                    };
+                    inc.failure = Some(format!("{with}: {reason}"));
                     report.increments.push(inc);
-                    (result, inc) = self.increment(model, &dofs, &current, applied, false);
+                    (result, inc) = self.increment(model, &dofs, &current, applied, false, None);
                     inc.lambda_start = lambda;
                     inc.lambda_end = end;
                     report.iterations += inc.iterations;
@@ -199,6 +238,9 @@ impl Solver {
         report.wall_time = t0.elapsed();
         report.assembly_time = self.assembly_time;
         report.linear_time = self.linear_time;
+        report.residual_assemblies = self.residual_assemblies;
+        report.tangent_assemblies = self.tangent_assemblies;
+        report.kept_solves = self.kept_solves;
         Ok(report)
     }
 
@@ -212,6 +254,11 @@ impl Solver {
         tangent: bool,
     ) -> Result<Assembly, String> {
         let t = Instant::now();
+        if tangent {
+            self.tangent_assemblies += 1;
+        } else {
+            self.residual_assemblies += 1;
+        }
         let request = Request { tangent, shifts };
         let out = self
             .assembler
@@ -246,6 +293,7 @@ impl Solver {
         from: &State,
         applied: Applied,
         kept: bool,
+        guess: Option<&State>,
     ) -> (Result<State, String>, IncrementReport) {
         let mut inc = IncrementReport {
             lambda_start: 0.0,
@@ -259,7 +307,9 @@ impl Solver {
         };
         let settings = self.settings;
         let shifts = prescribed_shifts(model, dofs, from, &applied);
-        let has_shift = shifts.iter().any(|&s| s != 0.0);
+        let moved = shifts.iter().any(|&s| s != 0.0);
+        // From a guess, the prescribed values are set exactly and there is no predictor.
+        let has_shift = moved && guess.is_none();
         let shift_norm = shifts
             .iter()
             .enumerate()
@@ -268,9 +318,21 @@ impl Solver {
             .sum::<f64>()
             .sqrt();
         let f_ext = external_force_norm(model, &applied);
-        // Old configuration, new loads.
-        let mut state = from.clone();
-        state.applied = applied.clone();
+        // Old configuration (or the guess), new loads.
+        let (mut state, mut total) = match guess {
+            Some(g) => {
+                let mut s = g.clone();
+                s.enforce(model, dofs, applied.clone());
+                let offset = equation_difference(dofs, from, &s);
+                (s, offset)
+            }
+            None => {
+                let mut s = from.clone();
+                s.applied = applied.clone();
+                (s, vec![0.0; dofs.n_equations()])
+            }
+        };
+        let moved = moved || total.iter().any(|&d| d != 0.0);
         let shifts = has_shift.then_some(&shifts[..]);
         // With the kept tangent: the residual only, and `K_fp Δq_p` by a finite difference.
         let mut asm = match self.assemble(model, dofs, &state, shifts.filter(|_| !kept), !kept) {
@@ -301,8 +363,7 @@ impl Solver {
         inc.moment_residuals.push(first.moment);
         let mut ref_force = first.force.max(f_ext).max(reaction_norm(dofs, &asm));
         let ref_moment = first.moment;
-        let mut total = vec![0.0; dofs.n_equations()];
-        if !has_shift && converged_norms(&settings, &first, ref_force, ref_moment) {
+        if !moved && converged_norms(&settings, &first, ref_force, ref_moment) {
             inc.converged = true;
             state.enforce(model, dofs, applied);
             self.pending_residual = std::mem::take(&mut asm.generalised);
@@ -310,6 +371,10 @@ impl Solver {
         }
         let mut predictor = has_shift;
         let mut refactor = !kept;
+        let max_updates = match settings.tangent {
+            TangentReuse::Kept { updates, .. } => updates,
+            TangentReuse::Never => 0,
+        };
         for it in 0..settings.max_iterations {
             inc.iterations = it + 1;
             let Some(pattern) = self.assembler.pattern() else {
@@ -318,9 +383,14 @@ impl Solver {
             let mut delta = rhs.clone();
             let t = Instant::now();
             let solved = if asm_tangent {
+                self.bfgs.clear();
                 self.linear.solve(pattern, &asm.values, &mut delta)
             } else {
-                self.linear.solve_kept(&mut delta)
+                self.kept_solves += 1;
+                self.bfgs.before_solve(&mut delta);
+                let solved = self.linear.solve_kept(&mut delta);
+                self.bfgs.after_solve(&mut delta);
+                solved
             };
             self.linear_time += t.elapsed();
             if let Err(e) = solved {
@@ -366,6 +436,7 @@ impl Solver {
                     }
                 }
             };
+            let secant = max_updates > 0 && !predictor;
             predictor = false;
             for (t, d) in total.iter_mut().zip(&delta) {
                 *t += eta * d;
@@ -375,7 +446,13 @@ impl Solver {
             state = trial_state;
             self.assembler.recycle(std::mem::replace(&mut asm, a));
             asm_tangent = has_tangent;
-            rhs = asm.residual.iter().map(|r| -r).collect();
+            let b = std::mem::replace(&mut rhs, asm.residual.iter().map(|r| -r).collect());
+            if secant {
+                // The residual change over the step: y = r_new − r_old = b − rhs.
+                let step: Vec<f64> = delta.iter().map(|d| eta * d).collect();
+                let y: Vec<f64> = b.iter().zip(&rhs).map(|(b, r)| b - r).collect();
+                self.bfgs.update(&step, &b, eta, &y, max_updates);
+            }
             ref_force = ref_force.max(reaction_norm(dofs, &asm));
             let before = last_norms;
             let now = norms(dofs, state_volumes(&state), &rhs);
@@ -427,10 +504,18 @@ impl Solver {
                     );
                 }
             }
-            if let (false, TangentReuse::Kept { ratio }) = (refactor, settings.tangent) {
-                // A slow modified Newton iteration: fresh tangents from here.
+            if let (
+                false,
+                TangentReuse::Kept {
+                    ratio, iterations, ..
+                },
+            ) = (refactor, settings.tangent)
+            {
+                // A slow quasi-Newton iteration, or too many: a fresh tangent here.
                 let slow = |a: f64, b: f64| b > 0.0 && a > ratio * b;
-                refactor = slow(now.force, before.force) || slow(now.volume, before.volume);
+                refactor = slow(now.force, before.force)
+                    || slow(now.volume, before.volume)
+                    || it + 1 == iterations;
             }
             if !has_tangent && refactor {
                 asm_tangent = true;

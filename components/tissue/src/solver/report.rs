@@ -39,6 +39,12 @@ pub struct StepReport {
     pub symbolic_factorizations: usize,
     /// Solves where LDLᵀ met a zero pivot and LU was used instead.
     pub lu_fallbacks: usize,
+    /// Residual-only assemblies.
+    pub residual_assemblies: usize,
+    /// Assemblies of the residual and the tangent.
+    pub tangent_assemblies: usize,
+    /// Solves with the kept factorisation (no factorisation).
+    pub kept_solves: usize,
     /// Wall time of the step.
     pub wall_time: Duration,
     /// Time spent assembling residuals and tangents.

@@ -29,16 +29,26 @@ impl Default for LineSearchSettings {
 pub enum TangentReuse {
     /// Full Newton: the consistent tangent of every iteration (quadratic convergence).
     Never,
-    /// Modified Newton: the last factorised tangent is kept across iterations, increments and
-    /// steps and used for the corrections (one residual assembly and two triangular solves per
-    /// iteration); the prescribed motions of an increment enter through a finite-difference
-    /// predictor (`K_fp Δq_p` from two residuals). A new tangent is assembled and factorised
-    /// at the current state (full Newton from there) when an iteration reduces the force or
-    /// volume residual by less than the factor `ratio` (0 < ratio < 1). An increment that
-    /// fails with the kept tangent is retried once with fresh tangents before a cutback.
+    /// Quasi-Newton on a kept factorisation: the last factorised tangent is kept across
+    /// iterations, increments and steps and used for the corrections (one residual assembly and
+    /// two triangular solves per iteration), with up to `updates` BFGS updates of it in the
+    /// product form of Matthies and Strang (`solver::secant`; the updates are dropped at the
+    /// start of every increment and at every factorisation; 0: plain modified Newton). The
+    /// prescribed motions of an increment enter through a finite-difference predictor
+    /// (`K_fp Δq_p` from two residuals), unless the step starts from a guess
+    /// ([`Solver::solve_step_from`](super::Solver::solve_step_from)). A new tangent is
+    /// assembled and factorised at the current state (and kept from there) when an iteration
+    /// reduces the force or volume residual by less than the factor `ratio` (0 < ratio < 1),
+    /// or when `updates` updates did not converge. An increment that fails with the kept
+    /// tangent is retried once with fresh tangents before a cutback.
     Kept {
         /// Largest accepted residual ratio of one iteration to the one before.
         ratio: f64,
+        /// Number of BFGS updates of the kept factor kept (the newest).
+        updates: usize,
+        /// Iterations of an increment after which a fresh tangent is factorised if it has
+        /// not converged.
+        iterations: usize,
     },
 }
 

@@ -5,6 +5,7 @@
 //! Inputs and outputs here are in SI units and in the musculoskeletal frames (the contract of
 //! `spine_api::coupling`); inside, mm, N, MPa.
 
+use super::history::History;
 use crate::lumbar::{LumbarError, LumbarModel, LumbarParameters, LumbarSettings, MeshResolution};
 use crate::model::{ModelError, State};
 use crate::output::{model_grid, VtuSeries};
@@ -23,9 +24,13 @@ pub struct CoupledSettings {
     pub mesh: MeshResolution,
     /// Uniform scale factor.
     pub scale: f64,
-    /// Newton settings (cutbacks inside a point included); by default modified Newton with
-    /// the tangent kept across points ([`TangentReuse::Kept`], ratio [`KEPT_RATIO`]).
+    /// Newton settings (cutbacks inside a point included); by default quasi-Newton with the
+    /// tangent kept across points ([`TangentReuse::Kept`], ratio [`KEPT_RATIO`], at most
+    /// [`KEPT_UPDATES`] BFGS updates).
     pub newton: NewtonSettings,
+    /// Number of converged points the start of the next point is extrapolated through (2:
+    /// linear, 3: quadratic in time; 0: the solver's linearised predictor from the last point).
+    pub extrapolation: usize,
     /// Write annulus VTU frames and a PVD collection into this folder.
     pub vtu: Option<PathBuf>,
 }
@@ -37,9 +42,14 @@ impl Default for CoupledSettings {
             mesh: MeshResolution::FULL,
             scale: 1.0,
             newton: NewtonSettings {
-                tangent: TangentReuse::Kept { ratio: KEPT_RATIO },
+                tangent: TangentReuse::Kept {
+                    ratio: KEPT_RATIO,
+                    updates: KEPT_UPDATES,
+                    iterations: KEPT_ITERATIONS,
+                },
                 ..Default::default()
             },
+            extrapolation: EXTRAPOLATION_POINTS,
             vtu: None,
         }
     }
@@ -47,7 +57,16 @@ impl Default for CoupledSettings {
 
 /// Residual ratio per iteration above which the coupled model's modified Newton assembles
 /// and factorises a fresh tangent (see `docs/performance.md` for the iteration counts).
-pub const KEPT_RATIO: f64 = 0.25;
+pub const KEPT_RATIO: f64 = 0.5;
+
+/// Number of BFGS updates of the kept factor kept (the newest).
+pub const KEPT_UPDATES: usize = 10;
+
+/// Iterations of a point after which a fresh tangent is factorised if it has not converged.
+pub const KEPT_ITERATIONS: usize = 8;
+
+/// Converged points through which the start of the next is extrapolated (quadratic).
+pub const EXTRAPOLATION_POINTS: usize = 3;
 
 /// A muscle force on a vertebra, in that vertebra's frame.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -139,6 +158,8 @@ pub struct CoupledLumbar {
     pub lumbar: LumbarModel,
     /// Converged state of the last point.
     pub state: State,
+    /// The converged points the next start is extrapolated from (saved with the state).
+    pub history: History,
     solver: Solver,
     /// Per vertebra (L1..L4): index of the force and moment load.
     loads: Vec<(usize, usize, usize)>,
@@ -201,6 +222,7 @@ impl CoupledLumbar {
         Ok(Self {
             lumbar,
             state,
+            history: History::new(settings.extrapolation),
             solver,
             loads,
             vtu,
@@ -288,10 +310,12 @@ impl CoupledLumbar {
                 moment: r * sums[v].1,
             };
         }
+        let guess = self.history.guess(time, &self.state);
         let report = self
             .solver
-            .solve_step(&lm.model, &mut self.state)
+            .solve_step_from(&lm.model, &mut self.state, guess.as_ref())
             .map_err(|source| CoupledError::Solve { time, source })?;
+        self.history.push(time, &self.state);
         // Stresses of the posterior annulus only (every element for the VTU frames).
         let posterior: Vec<usize> = lm
             .levels

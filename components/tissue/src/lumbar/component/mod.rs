@@ -15,10 +15,12 @@
 //! otherwise one annulus VTU per communication point and a PVD collection).
 
 pub mod coupled;
+pub mod history;
 pub mod state_bytes;
 
 pub use coupled::{
-    CoupledError, CoupledLumbar, CoupledSettings, LevelOutputs, MuscleLoad, PointInputs, KEPT_RATIO,
+    CoupledError, CoupledLumbar, CoupledSettings, LevelOutputs, MuscleLoad, PointInputs,
+    EXTRAPOLATION_POINTS, KEPT_ITERATIONS, KEPT_RATIO, KEPT_UPDATES,
 };
 
 use crate::lumbar::{LumbarParameters, MeshResolution, VERTEBRAE};
@@ -250,7 +252,7 @@ impl Simulator for LumbarComponent {
 
     fn save_state(&self, out: &mut Vec<u8>) {
         if let Some(m) = &self.model {
-            state_bytes::write_state(&m.state, out);
+            state_bytes::write_state(&m.state, &m.history, out);
         }
     }
 
@@ -258,7 +260,7 @@ impl Simulator for LumbarComponent {
         match &mut self.model {
             Some(m) => {
                 m.forget_tangent();
-                state_bytes::read_state(&mut m.state, bytes)
+                state_bytes::read_state(&mut m.state, &mut m.history, bytes)
                     .ok_or_else(|| Fmi2Error::error("tissue.lumbar: state bytes of another model"))
             }
             None if bytes.is_empty() => Ok(()),

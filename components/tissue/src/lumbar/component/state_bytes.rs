@@ -1,7 +1,10 @@
 //! The solution state as bytes (FMI state save/restore of the coupled component): every
-//! configuration and applied value as little-endian f64, in a fixed order. The model itself
-//! is rebuilt from the parameters, so only the state travels.
+//! configuration and applied value as little-endian f64, in a fixed order, then the history
+//! of converged points the next start is extrapolated from (their number, then each point's
+//! time, displacements, body translations and pressures). The model itself is rebuilt from
+//! the parameters, so only the state travels.
 
+use super::history::{History, Point};
 use crate::model::State;
 use nalgebra::{Quaternion, UnitQuaternion, Vector3};
 
@@ -21,8 +24,8 @@ fn put_q(out: &mut Vec<u8>, q: &[UnitQuaternion<f64>]) {
     }
 }
 
-/// Appends `state` to `out`.
-pub fn write_state(state: &State, out: &mut Vec<u8>) {
+/// Appends `state` and `history` to `out`.
+pub fn write_state(state: &State, history: &History, out: &mut Vec<u8>) {
     put_v(out, &state.displacement);
     put_v(out, &state.body_translation);
     put_q(out, &state.body_rotation);
@@ -33,6 +36,13 @@ pub fn write_state(state: &State, out: &mut Vec<u8>) {
     put_v(out, &a.body_translation);
     put_q(out, &a.body_rotation);
     put_q(out, &a.connector_rotation);
+    put(out, history.points.len() as f64);
+    for p in &history.points {
+        put(out, p.time);
+        put_v(out, &p.displacement);
+        put_v(out, &p.body_translation);
+        p.cavity_pressure.iter().for_each(|x| put(out, *x));
+    }
 }
 
 struct Reader<'a> {
@@ -60,9 +70,9 @@ impl Reader<'_> {
     }
 }
 
-/// Reads into `state` (which must belong to the same model) what [`write_state`] wrote;
-/// `None` if the bytes are too short.
-pub fn read_state(state: &mut State, bytes: &[u8]) -> Option<()> {
+/// Reads into `state` (which must belong to the same model) and `history` what
+/// [`write_state`] wrote; `None` if the bytes do not fit the model.
+pub fn read_state(state: &mut State, history: &mut History, bytes: &[u8]) -> Option<()> {
     let mut r = Reader { bytes };
     r.v(&mut state.displacement)?;
     r.v(&mut state.body_translation)?;
@@ -78,5 +88,24 @@ pub fn read_state(state: &mut State, bytes: &[u8]) -> Option<()> {
     r.v(&mut a.body_translation)?;
     r.q(&mut a.body_rotation)?;
     r.q(&mut a.connector_rotation)?;
+    let count = r.f()?;
+    if !(count >= 0.0 && count <= history.len.max(1) as f64 && count.fract() == 0.0) {
+        return None;
+    }
+    history.points.clear();
+    for _ in 0..count as usize {
+        let mut p = Point {
+            time: r.f()?,
+            displacement: state.displacement.clone(),
+            body_translation: state.body_translation.clone(),
+            cavity_pressure: state.cavity_pressure.clone(),
+        };
+        r.v(&mut p.displacement)?;
+        r.v(&mut p.body_translation)?;
+        for x in &mut p.cavity_pressure {
+            *x = r.f()?;
+        }
+        history.points.push(p);
+    }
     r.bytes.is_empty().then_some(())
 }
