@@ -35,8 +35,6 @@ pub struct Solver {
     residual_assemblies: usize,
     tangent_assemblies: usize,
     kept_solves: usize,
-    /// BFGS updates of the kept factor (dropped with it).
-    bfgs: Bfgs,
     /// [`Model::geometry_fingerprint`] of the last model whose element geometry was checked.
     checked_geometry: Option<u64>,
     /// Generalised residual at the last converged increment's state.
@@ -85,12 +83,10 @@ impl Solver {
         self.last_residual.as_deref()
     }
 
-    /// Forgets the kept tangent factorisation and its BFGS updates (with
-    /// [`TangentReuse::Kept`] the next step starts with a fresh tangent, as after a restored
-    /// state).
+    /// Forgets the kept tangent factorisation (with [`TangentReuse::Kept`] the next step
+    /// starts with a fresh tangent, as after a restored state).
     pub fn forget_tangent(&mut self) {
         self.linear.forget_factor();
-        self.bfgs.clear();
     }
 
     /// Solves one load step from `state` to the model's targets; on success `state` holds the
@@ -134,7 +130,6 @@ impl Solver {
         if self.dofs.as_ref() != Some(&dofs) {
             self.assembler.reset();
             self.linear.forget_factor();
-            self.bfgs.clear();
             self.dofs = Some(dofs.clone());
         }
         let start = state.applied.resized(model);
@@ -375,6 +370,10 @@ impl Solver {
             TangentReuse::Kept { updates, .. } => updates,
             TangentReuse::Never => 0,
         };
+        // Updates of this increment only: carried over from increment to increment they made
+        // the mirror-symmetric flexion's left and right facet forces differ by 1e-5 (1e-12
+        // without).
+        let mut bfgs = Bfgs::default();
         for it in 0..settings.max_iterations {
             inc.iterations = it + 1;
             let Some(pattern) = self.assembler.pattern() else {
@@ -383,13 +382,13 @@ impl Solver {
             let mut delta = rhs.clone();
             let t = Instant::now();
             let solved = if asm_tangent {
-                self.bfgs.clear();
+                bfgs.clear();
                 self.linear.solve(pattern, &asm.values, &mut delta)
             } else {
                 self.kept_solves += 1;
-                self.bfgs.before_solve(&mut delta);
+                bfgs.before_solve(&mut delta);
                 let solved = self.linear.solve_kept(&mut delta);
-                self.bfgs.after_solve(&mut delta);
+                bfgs.after_solve(&mut delta);
                 solved
             };
             self.linear_time += t.elapsed();
@@ -451,7 +450,7 @@ impl Solver {
                 // The residual change over the step: y = r_new − r_old = b − rhs.
                 let step: Vec<f64> = delta.iter().map(|d| eta * d).collect();
                 let y: Vec<f64> = b.iter().zip(&rhs).map(|(b, r)| b - r).collect();
-                self.bfgs.update(&step, &b, eta, &y, max_updates);
+                bfgs.update(&step, &b, eta, &y, max_updates);
             }
             ref_force = ref_force.max(reaction_norm(dofs, &asm));
             let before = last_norms;

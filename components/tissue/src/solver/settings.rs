@@ -39,12 +39,14 @@ pub enum TangentReuse {
     /// ([`Solver::solve_step_from`](super::Solver::solve_step_from)). A new tangent is
     /// assembled and factorised at the current state (and kept from there) when an iteration
     /// reduces the force or volume residual by less than the factor `ratio` (0 < ratio < 1),
-    /// or when `updates` updates did not converge. An increment that fails with the kept
-    /// tangent is retried once with fresh tangents before a cutback.
+    /// or after `iterations` iterations of an increment. An increment that fails with the
+    /// kept tangent (or from the guess) is retried once from the converged state with fresh
+    /// tangents before a cutback.
     Kept {
         /// Largest accepted residual ratio of one iteration to the one before.
         ratio: f64,
-        /// Number of BFGS updates of the kept factor kept (the newest).
+        /// Largest number of BFGS updates of the kept factor in one increment (beyond it the
+        /// oldest is dropped).
         updates: usize,
         /// Iterations of an increment after which a fresh tangent is factorised if it has
         /// not converged.

@@ -59,7 +59,8 @@ impl Default for CoupledSettings {
 /// and factorises a fresh tangent (see `docs/performance.md` for the iteration counts).
 pub const KEPT_RATIO: f64 = 0.5;
 
-/// Number of BFGS updates of the kept factor kept (the newest).
+/// Largest number of BFGS updates of the kept factor in one point (beyond it the oldest is
+/// dropped).
 pub const KEPT_UPDATES: usize = 10;
 
 /// Iterations of a point after which a fresh tangent is factorised if it has not converged.
