@@ -59,7 +59,7 @@ fn a_restored_instance_continues_bit_for_bit() {
 }
 
 /// The extrapolated start against the solver's linearised predictor (two residuals) on the
-/// same points: at least 10 % fewer residual assemblies (achieved 151 against 185, 18 %).
+/// same points: at least 10 % fewer residual assemblies (achieved 156 against 190, 18 %).
 #[test]
 fn the_extrapolated_start_needs_fewer_residuals() {
     let residuals = |extrapolation: usize| {
