@@ -3,7 +3,9 @@
 //! For every element the generalised local DOFs are fixed by the model (its nodes and the
 //! bodies they are tied to), so the position in the CSC value array of each entry of its
 //! generalised m × m tangent is computed once per pattern, replacing a binary search per entry
-//! and per assembly by a table look-up.
+//! and per assembly by a table look-up. Only the entries the pattern stores are listed (the
+//! lower triangle in equation order, free DOFs), about half of the m², so the scatter walks
+//! no skipped entries.
 
 use super::pattern::Pattern;
 use super::sink::Kin;
@@ -11,17 +13,30 @@ use super::transform::LocalMap;
 use crate::model::{DofMap, Model};
 use nalgebra::Vector3;
 
-/// Marks an entry that is not stored (upper triangle, or a prescribed DOF).
-pub const SKIP: u32 = u32::MAX;
+/// Marks a row not present in the column being looked at while building the table.
+const SKIP: u32 = u32::MAX;
 
-/// Per element, the value-array position of each entry `(a, b)` (row-major, m × m) of its
-/// generalised tangent, or [`SKIP`].
+/// The stored entries of one element's generalised tangent: entry `local[n]` (`a · m + b`,
+/// row-major m × m) goes to the value-array position `positions[n]`.
+#[derive(Debug, Clone, Copy)]
+pub struct Entries<'a> {
+    /// Number m of generalised local DOFs the table was built for.
+    pub m: usize,
+    /// Local row-major indices.
+    pub local: &'a [u16],
+    /// Value-array positions.
+    pub positions: &'a [u32],
+}
+
+/// Per element, the stored entries of its generalised tangent and their value-array positions.
 #[derive(Debug, Clone, Default)]
 pub struct ElementScatter {
     /// Connectivity and ties the table was built for (checked before use).
     nodes: Vec<[usize; 8]>,
     tied: Vec<Option<usize>>,
     start: Vec<usize>,
+    dims: Vec<u16>,
+    local: Vec<u16>,
     positions: Vec<u32>,
 }
 
@@ -34,6 +49,8 @@ impl ElementScatter {
         }
         let mut map = LocalMap::default();
         let mut start = Vec::with_capacity(model.elements.len() + 1);
+        let mut dims = Vec::with_capacity(model.elements.len());
+        let mut local = Vec::new();
         let mut positions = Vec::new();
         // `slot[r]` is the position of row r in the column being looked at, or SKIP.
         let mut slot = vec![SKIP; pattern.n];
@@ -51,8 +68,10 @@ impl ElementScatter {
             eqs.clear();
             eqs.extend(map.gdofs.iter().map(|&g| dofs.eq[g]));
             let m = eqs.len();
-            let first = positions.len();
-            positions.resize(first + m * m, SKIP);
+            if m * m > usize::from(u16::MAX) {
+                return None;
+            }
+            dims.push(m as u16);
             for (b, eb) in eqs.iter().enumerate() {
                 let Some(eb) = *eb else { continue };
                 let column = pattern.col_ptr[eb]..pattern.col_ptr[eb + 1];
@@ -66,7 +85,8 @@ impl ElementScatter {
                             if p == SKIP {
                                 return None;
                             }
-                            positions[first + a * m + b] = p;
+                            local.push((a * m + b) as u16);
+                            positions.push(p);
                         }
                         _ => {}
                     }
@@ -81,6 +101,8 @@ impl ElementScatter {
             nodes: model.elements.iter().map(|el| el.nodes).collect(),
             tied: model.tied.clone(),
             start,
+            dims,
+            local,
             positions,
         })
     }
@@ -96,8 +118,13 @@ impl ElementScatter {
                 .all(|(n, el)| *n == el.nodes)
     }
 
-    /// The positions of element `e` (m × m, row-major).
-    pub fn element(&self, e: usize) -> &[u32] {
-        &self.positions[self.start[e]..self.start[e + 1]]
+    /// The stored entries of element `e`.
+    pub fn element(&self, e: usize) -> Entries<'_> {
+        let range = self.start[e]..self.start[e + 1];
+        Entries {
+            m: usize::from(self.dims[e]),
+            local: &self.local[range.clone()],
+            positions: &self.positions[range],
+        }
     }
 }

@@ -1,7 +1,7 @@
 //! Maps local contributions over points and scalars to generalised DOFs and equations.
 
 use super::pattern::Pattern;
-use super::scatter::SKIP;
+use super::scatter::Entries;
 use super::transform::LocalMap;
 use super::{Assembly, Request};
 use crate::model::{DofMap, Model, State};
@@ -144,15 +144,15 @@ impl<'a> Sink<'a> {
         self.add_with_positions(points, scalars, f, k, None);
     }
 
-    /// As [`Sink::add`], with the value-array positions of the generalised entries
-    /// (row-major m × m, from [`super::scatter::ElementScatter`] for the current pattern).
+    /// As [`Sink::add`], with the stored entries of the generalised tangent and their
+    /// value-array positions (from [`super::scatter::ElementScatter`] for the current pattern).
     pub fn add_with_positions(
         &mut self,
         points: &[Kin],
         scalars: &[usize],
         f: &[f64],
         k: Option<&[f64]>,
-        positions: Option<&[u32]>,
+        positions: Option<Entries<'_>>,
     ) {
         debug_assert_eq!(f.len(), 3 * points.len() + scalars.len());
         let mut map = std::mem::take(&mut self.map);
@@ -172,7 +172,13 @@ impl<'a> Sink<'a> {
     }
 
     /// Scatters a generalised local vector/matrix (row-major m × m) over `gdofs`.
-    fn emit(&mut self, gdofs: &[usize], f: &[f64], k: Option<&[f64]>, positions: Option<&[u32]>) {
+    fn emit(
+        &mut self,
+        gdofs: &[usize],
+        f: &[f64],
+        k: Option<&[f64]>,
+        positions: Option<Entries<'_>>,
+    ) {
         let m = gdofs.len();
         for (g, v) in gdofs.iter().zip(&f[..m]) {
             self.out.generalised[*g] += v;
@@ -191,13 +197,12 @@ impl<'a> Sink<'a> {
                 }
             }
         }
-        if let (Some(pos), Some(_)) = (positions, self.pattern) {
-            if pos.len() == m * m {
+        if let (Some(entries), Some(_)) = (positions, self.pattern) {
+            if entries.m == m {
                 let values = &mut self.out.values;
-                for (&p, &v) in pos.iter().zip(&k[..m * m]) {
-                    if p != SKIP {
-                        values[p as usize] += v;
-                    }
+                let k = &k[..m * m];
+                for (&l, &p) in entries.local.iter().zip(entries.positions) {
+                    values[p as usize] += k[usize::from(l)];
                 }
                 return;
             }
