@@ -151,20 +151,8 @@ fn transport(what: &str, e: impl std::fmt::Debug) -> Fmi2Error {
 
 impl Connection {
     /// Spawns `program` serving at a fresh `endpoint`, with `source_args` naming what it
-    /// serves, and waits until it announces it is ready.
-    pub fn spawn(
-        program: &HostCommand,
-        source_args: &[String],
-        endpoint: Endpoint,
-        settings: &ProcessSettings,
-    ) -> Result<Connection, Fmi2Error> {
-        let mut c = Self::start(program, source_args, endpoint, settings)?;
-        c.wait_ready()?;
-        Ok(c)
-    }
-
-    /// Spawns `program` serving at a fresh `endpoint` and returns at once: the host starts
-    /// while the master goes on; [`Connection::wait_ready`] before the first call.
+    /// serves, and returns at once: the host starts while the master goes on;
+    /// [`Connection::wait_ready`] before the first call.
     pub fn start(
         program: &HostCommand,
         source_args: &[String],
