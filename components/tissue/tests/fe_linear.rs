@@ -2,8 +2,9 @@
 //! quasi-definite system `[K, −g; −gᵀ, −V/K_f]`): the fill-reducing orderings are
 //! permutations with the dense equations last, nested dissection needs fewer factorisation
 //! flops than minimum degree on the annulus ring, the unpivoted LDLᵀ solves the system and
-//! its inertia has exactly one negative pivot (the cavity's), and the single-precision kept
-//! solve agrees with the double one to single-precision round-off, bit-identically run to run.
+//! its inertia has exactly one negative pivot (the cavity's), and the mixed-precision solves
+//! (single factor; the solve after the factorisation refined once in double) agree with the
+//! double ones, bit-identically run to run.
 
 use faer::sparse::linalg::cholesky::{
     factorize_symbolic_cholesky, CholeskySymbolicParams, SymbolicCholeskyRaw, SymmetricOrdering,
@@ -16,7 +17,7 @@ use spine_tissue::benchmark::{disc_model, DiscOptions, DiscProblem};
 use spine_tissue::mesh::AnnulusSettings;
 use spine_tissue::model::{DofMap, State};
 use spine_tissue::solver::ordering::{fill_ordering, OrderingKind};
-use spine_tissue::solver::{KeptPrecision, LinearSolver, NewtonSettings, Solver};
+use spine_tissue::solver::{LinearSolver, NewtonSettings, Precision, Solver};
 
 /// A coarse ring (3 × 32 × 4 hexahedra).
 fn coarse() -> AnnulusSettings {
@@ -155,6 +156,7 @@ fn ldlt_solves_the_quasi_definite_system_with_one_negative_pivot() {
         .collect();
     let b = mul(&pattern, &values, &x_true);
     let mut solver = LinearSolver::new();
+    solver.precision = Precision::Double;
     let mut x = b.clone();
     solver.solve(&pattern, &values, &mut x).unwrap();
     assert_eq!(solver.lu_fallbacks, 0);
@@ -171,31 +173,46 @@ fn ldlt_solves_the_quasi_definite_system_with_one_negative_pivot() {
 }
 
 #[test]
-fn single_precision_kept_solve_agrees_to_round_off_and_is_deterministic() {
+fn mixed_precision_agrees_with_double_and_is_deterministic() {
     let (pattern, values, _) = disc_tangent(coarse(), true);
     let b: Vec<f64> = (0..pattern.n)
         .map(|j| ((j * 37 % 101) as f64 - 50.0) * 0.1)
         .collect();
     let solve = |precision| {
         let mut solver = LinearSolver::new();
-        solver.kept_precision = precision;
+        solver.precision = precision;
         let mut x = b.clone();
         solver.solve(&pattern, &values, &mut x).unwrap();
         let mut kept = b.clone();
         solver.solve_kept(&mut kept).unwrap();
+        assert_eq!(solver.double_fallbacks, 0);
+        assert_eq!(solver.negative_pivots(), Some(1), "{precision:?}");
         (x, kept)
     };
-    let (fresh, double) = solve(KeptPrecision::Double);
-    let (_, single) = solve(KeptPrecision::Single);
-    let (_, again) = solve(KeptPrecision::Single);
+    let (fresh, double) = solve(Precision::Double);
+    let (refined, single) = solve(Precision::Mixed);
+    let (refined_again, single_again) = solve(Precision::Mixed);
     assert_eq!(fresh, double, "the double kept solve repeats the fresh one");
-    assert_eq!(single, again, "bit-identical run to run");
-    let d: Vec<f64> = single.iter().zip(&double).map(|(p, q)| p - q).collect();
-    let r = relative_residual(&pattern, &values, &single, &b);
-    println!(
-        "single against double: {:.1e}, residual {r:.1e}",
-        norm(&d) / norm(&double)
+    assert_eq!(
+        (&refined, &single),
+        (&refined_again, &single_again),
+        "bit-identical run to run"
     );
-    assert!(norm(&d) < 1e-5 * norm(&double));
-    assert!(r < 1e-5);
+    let gap = |x: &[f64]| {
+        let d: Vec<f64> = x.iter().zip(&double).map(|(p, q)| p - q).collect();
+        norm(&d) / norm(&double)
+    };
+    let (r_double, r_refined, r_single) = (
+        relative_residual(&pattern, &values, &double, &b),
+        relative_residual(&pattern, &values, &refined, &b),
+        relative_residual(&pattern, &values, &single, &b),
+    );
+    println!(
+        "residual: double {r_double:.1e}, mixed refined {r_refined:.1e} (from double {:.1e}), \
+         mixed kept {r_single:.1e} (from double {:.1e})",
+        gap(&refined),
+        gap(&single)
+    );
+    assert!(r_refined < 1e-12 && gap(&refined) < 1e-12);
+    assert!(r_single < 1e-6 && gap(&single) < 1e-6);
 }

@@ -2,19 +2,26 @@
 //! ([`super::ordering`]) and the symbolic factorisation kept as long as the pattern is
 //! unchanged; the factor values and the workspace are kept too (no allocation per iteration).
 //!
-//! The solves with the kept factor (modified Newton) can sweep a single-precision copy of it
-//! ([`KeptPrecision::Single`], the default): half the memory traffic of the two triangular
-//! sweeps, which are memory-bound, for a relative solution error of about 1e-7 on the lumbar
-//! tangent, far below the error of the kept factor itself as an approximation of the current
-//! tangent (one modified Newton iteration contracts the residual by 0.1–0.15). The
-//! factorisation and the solve right after it stay in double precision.
+//! **Mixed precision** ([`Precision::Mixed`], the default): the matrix is rounded to single
+//! precision and factorised so, which takes about 0.64× the time of the double factorisation
+//! on the lumbar tangent, and its triangular sweeps, memory-bound, read half the bytes. The
+//! solve right after a factorisation is refined once in double precision (`x += M⁻¹(b − K x)`
+//! with the double matrix): its relative residual goes from about 2e-7 to about 1e-11. The
+//! solves with the kept factor (modified Newton) are not refined: their 2e-7 is far below the
+//! error of the kept factor itself as an approximation of the current tangent (one modified
+//! Newton iteration contracts the residual by 0.1–0.15). Should the single factorisation fail
+//! or its first residual exceed [`MIXED_RESIDUAL_LIMIT`] (an ill-conditioned tangent), the
+//! matrix is factorised in double precision instead.
 //!
 //! LDLᵀ (not LLᵀ) because the bordered cavity system `[K, −g; −gᵀ, −V/K_f]` is symmetric
-//! quasi-definite, not positive definite. For the positive definite systems without cavity,
-//! faer's supernodal LLᵀ is no faster (46 ms against 45 ms for the disc benchmark tangent,
-//! 3.2 M entries in L), so one factorisation serves both. Should the unpivoted LDLᵀ meet a
-//! zero pivot (e.g. a DOF whose only stiffness comes through the cavity border), the system
-//! is solved again with faer's sparse LU with partial pivoting.
+//! quasi-definite, not positive definite; a quasi-definite matrix has an LDLᵀ factorisation
+//! for every symmetric ordering, so no pivoting is needed (the number of negative pivots is
+//! the number of cavities, [`LinearSolver::negative_pivots`]). For the positive definite
+//! systems without cavity, faer's supernodal LLᵀ is no faster (46 ms against 45 ms for the
+//! disc benchmark tangent, 3.2 M entries in L), so one factorisation serves both. Should the
+//! unpivoted LDLᵀ meet a zero pivot (e.g. a DOF whose only stiffness comes through the cavity
+//! border, or an unstable tangent), the system is solved again with faer's sparse LU with
+//! partial pivoting.
 
 use super::ordering::{fill_ordering, OrderingKind};
 use super::SolveError;
@@ -29,15 +36,27 @@ use faer::sparse::linalg::cholesky::{
 use faer::sparse::{SparseColMat, SparseColMatRef, SymbolicSparseColMatRef, Triplet};
 use faer::{Conj, MatMut, Par, Side};
 
-/// Precision of the triangular sweeps with the kept factor ([`LinearSolver::solve_kept`]).
+/// Largest relative residual `‖b − K x‖ / ‖b‖` of the single-precision solve accepted before
+/// its refinement; above it the matrix is factorised in double precision.
+pub const MIXED_RESIDUAL_LIMIT: f64 = 1e-4;
+
+/// Precision of the factorisation and of the triangular sweeps.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub enum KeptPrecision {
-    /// The double-precision factor.
+pub enum Precision {
+    /// Double-precision factorisation and sweeps.
     Double,
-    /// A single-precision copy of the factor (made at the first kept solve after a
-    /// factorisation); the right-hand side is rounded to single precision and the solution
-    /// returned in double.
+    /// Single-precision factorisation and sweeps; the solve right after a factorisation is
+    /// refined once in double precision.
     #[default]
+    Mixed,
+}
+
+/// The factor kept from the last factorisation.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Kept {
+    /// In `l_values`.
+    Double,
+    /// In `l_single`.
     Single,
 }
 
@@ -45,29 +64,34 @@ pub enum KeptPrecision {
 #[derive(Default)]
 pub struct LinearSolver {
     symbolic: Option<(Pattern, SymbolicCholesky<usize>)>,
+    /// Double-precision factor values (allocated when first used).
     l_values: Vec<f64>,
-    /// Single-precision copy of `l_values` (valid when `single_valid`).
+    /// Single-precision factor values (allocated when first used).
     l_single: Vec<f32>,
-    /// Single-precision right-hand side of the kept solves.
-    rhs_single: Vec<f32>,
-    single_valid: bool,
+    /// Single-precision right-hand side of a sweep.
+    sweep: Vec<f32>,
+    /// Right-hand side and residual of the refinement.
+    refine: (Vec<f64>, Vec<f64>),
     workspace: Option<MemBuffer>,
-    /// Precision of the solves with the kept factor.
-    pub kept_precision: KeptPrecision,
+    /// Precision of the factorisation and the sweeps.
+    pub precision: Precision,
     /// Numeric factorisations done.
     pub numeric_count: usize,
     /// Symbolic factorisations done.
     pub symbolic_count: usize,
     /// Solves that fell back to LU.
     pub lu_fallbacks: usize,
-    /// Whether `l_values` hold the LDLᵀ factor of the last factorised matrix (for
+    /// Mixed-precision factorisations that were redone in double precision.
+    pub double_fallbacks: usize,
+    /// Which factor holds the LDLᵀ factor of the last factorised matrix (for
     /// [`LinearSolver::solve_kept`]).
-    factor_valid: bool,
+    kept: Option<Kept>,
 }
 
 impl std::fmt::Debug for LinearSolver {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.debug_struct("LinearSolver")
+            .field("precision", &self.precision)
             .field("numeric_count", &self.numeric_count)
             .field("symbolic_count", &self.symbolic_count)
             .finish()
@@ -106,29 +130,32 @@ impl LinearSolver {
 
     /// Whether a factor is kept from the last successful LDLᵀ factorisation.
     pub fn has_factor(&self) -> bool {
-        self.factor_valid
+        self.kept.is_some()
     }
 
     /// Number of negative entries of `D` in the kept factor `K = L D Lᵀ` (by Sylvester's law
     /// of inertia, the number of negative eigenvalues of `K`): the number of cavities when
     /// the stiffness block is positive definite (the bordered system is then quasi-definite).
     pub fn negative_pivots(&self) -> Option<usize> {
-        let (true, Some((_, symbolic))) = (self.factor_valid, &self.symbolic) else {
+        let (Some(kept), Some((_, symbolic))) = (self.kept, &self.symbolic) else {
             return None;
         };
-        Some(negative_pivots(symbolic, &self.l_values))
+        Some(match kept {
+            Kept::Double => negative_pivots(symbolic, &self.l_values),
+            Kept::Single => negative_pivots(symbolic, &self.l_single),
+        })
     }
 
     /// Forgets the kept factor (the next solve factorises).
     pub fn forget_factor(&mut self) {
-        self.factor_valid = false;
+        self.kept = None;
     }
 
     /// Solves in place with the kept factor of the last factorised matrix (a modified Newton
     /// step: no assembly of the current tangent, no factorisation, two triangular solves).
     pub fn solve_kept(&mut self, rhs: &mut [f64]) -> Result<(), SolveError> {
-        let (true, Some((pattern, symbolic)), Some(mem)) =
-            (self.factor_valid, &self.symbolic, self.workspace.as_mut())
+        let (Some(kept), Some((pattern, symbolic)), Some(mem)) =
+            (self.kept, &self.symbolic, self.workspace.as_mut())
         else {
             return Err(SolveError::Factorization("no kept factorisation".into()));
         };
@@ -139,29 +166,9 @@ impl LinearSolver {
                 rhs.len()
             )));
         }
-        let n = pattern.n;
-        match self.kept_precision {
-            KeptPrecision::Double => {
-                let ldlt = LdltRef::new(symbolic, &self.l_values);
-                let rhs_mat = MatMut::from_column_major_slice_mut(rhs, n, 1);
-                ldlt.solve_in_place_with_conj(Conj::No, rhs_mat, Par::Seq, MemStack::new(mem));
-            }
-            KeptPrecision::Single => {
-                if !self.single_valid {
-                    self.l_single.clear();
-                    self.l_single
-                        .extend(self.l_values.iter().map(|&v| v as f32));
-                    self.single_valid = true;
-                }
-                self.rhs_single.clear();
-                self.rhs_single.extend(rhs.iter().map(|&v| v as f32));
-                let ldlt = LdltRef::new(symbolic, &self.l_single);
-                let rhs_mat = MatMut::from_column_major_slice_mut(&mut self.rhs_single, n, 1);
-                ldlt.solve_in_place_with_conj(Conj::No, rhs_mat, Par::Seq, MemStack::new(mem));
-                for (x, &y) in rhs.iter_mut().zip(&self.rhs_single) {
-                    *x = f64::from(y);
-                }
-            }
+        match kept {
+            Kept::Double => sweep_double(symbolic, &self.l_values, rhs, mem),
+            Kept::Single => sweep_single(symbolic, &self.l_single, rhs, &mut self.sweep, mem),
         }
         if rhs.iter().any(|v| !v.is_finite()) {
             return Err(SolveError::Factorization(
@@ -191,6 +198,7 @@ impl LinearSolver {
         .map_err(|e| SolveError::Factorization(format!("symbolic: {e:?}")))?;
         let req = StackReq::any_of(&[
             symbolic.factorize_numeric_ldlt_scratch::<f64>(Par::Seq, Default::default()),
+            symbolic.factorize_numeric_ldlt_scratch::<f32>(Par::Seq, Default::default()),
             symbolic.solve_in_place_scratch::<f64>(1, Par::Seq),
             symbolic.solve_in_place_scratch::<f32>(1, Par::Seq),
         ]);
@@ -198,10 +206,10 @@ impl LinearSolver {
             MemBuffer::try_new(req)
                 .map_err(|e| SolveError::Factorization(format!("workspace: {e:?}")))?,
         );
-        self.l_values = vec![0.0; symbolic.len_val()];
+        self.l_values.clear();
+        self.l_single.clear();
         self.symbolic = Some((pattern.clone(), symbolic));
-        self.factor_valid = false;
-        self.single_valid = false;
+        self.kept = None;
         self.symbolic_count += 1;
         Ok(())
     }
@@ -213,6 +221,15 @@ impl LinearSolver {
         rhs: &mut [f64],
     ) -> Result<(), SolveError> {
         self.prepare(pattern)?;
+        self.kept = None;
+        if self.precision == Precision::Mixed {
+            if self.solve_mixed(pattern, values, rhs) {
+                self.numeric_count += 1;
+                self.kept = Some(Kept::Single);
+                return Ok(());
+            }
+            self.double_fallbacks += 1;
+        }
         let n = pattern.n;
         let structure =
             SymbolicSparseColMatRef::new_checked(n, n, &pattern.col_ptr, None, &pattern.row_idx);
@@ -221,10 +238,8 @@ impl LinearSolver {
                 "no symbolic factorisation".into(),
             ));
         };
+        self.l_values.resize(symbolic.len_val(), 0.0);
         let matrix = SparseColMatRef::new(structure, values);
-        let rhs_mat = MatMut::from_column_major_slice_mut(rhs, n, 1);
-        self.factor_valid = false;
-        self.single_valid = false;
         symbolic
             .factorize_numeric_ldlt(
                 &mut self.l_values,
@@ -236,24 +251,126 @@ impl LinearSolver {
                 Default::default(),
             )
             .map_err(|e| SolveError::Factorization(format!("{e:?}")))?;
-        let ldlt = LdltRef::new(symbolic, &self.l_values);
-        ldlt.solve_in_place_with_conj(Conj::No, rhs_mat, Par::Seq, MemStack::new(mem));
+        sweep_double(symbolic, &self.l_values, rhs, mem);
         self.numeric_count += 1;
-        self.factor_valid = true;
         if rhs.iter().any(|v| !v.is_finite()) {
-            self.factor_valid = false;
             return Err(SolveError::Factorization(
                 "solution is not finite (singular system: is every body and node supported?)"
                     .into(),
             ));
         }
+        self.kept = Some(Kept::Double);
         Ok(())
+    }
+
+    /// Single-precision factorisation and a solve refined once in double precision; `false`
+    /// (with `rhs` unchanged) when the factorisation fails or its solve is not accurate to
+    /// [`MIXED_RESIDUAL_LIMIT`].
+    fn solve_mixed(&mut self, pattern: &Pattern, values: &[f64], rhs: &mut [f64]) -> bool {
+        let n = pattern.n;
+        let structure =
+            SymbolicSparseColMatRef::new_checked(n, n, &pattern.col_ptr, None, &pattern.row_idx);
+        let (Some((_, symbolic)), Some(mem)) = (&self.symbolic, self.workspace.as_mut()) else {
+            return false;
+        };
+        // The single-precision matrix lives in the sweep buffer until the factorisation.
+        let single = &mut self.sweep;
+        single.clear();
+        single.extend(values.iter().map(|&v| v as f32));
+        self.l_single.resize(symbolic.len_val(), 0.0);
+        let factorised = symbolic.factorize_numeric_ldlt(
+            &mut self.l_single,
+            SparseColMatRef::new(structure, single),
+            Side::Lower,
+            LdltRegularization::default(),
+            Par::Seq,
+            MemStack::new(mem),
+            Default::default(),
+        );
+        if factorised.is_err() {
+            return false;
+        }
+        let (b, r) = &mut self.refine;
+        b.clear();
+        b.extend_from_slice(rhs);
+        sweep_single(symbolic, &self.l_single, rhs, single, mem);
+        residual(pattern, values, rhs, b, r);
+        let norm = |v: &[f64]| v.iter().map(|x| x * x).sum::<f64>().sqrt();
+        let (nr, nb) = (norm(r), norm(b));
+        if nr.is_nan() || nr > MIXED_RESIDUAL_LIMIT * nb {
+            rhs.copy_from_slice(b);
+            return false;
+        }
+        sweep_single(symbolic, &self.l_single, r, single, mem);
+        for (x, d) in rhs.iter_mut().zip(r.iter()) {
+            *x += d;
+        }
+        if rhs.iter().any(|v| !v.is_finite()) {
+            rhs.copy_from_slice(b);
+            return false;
+        }
+        true
+    }
+}
+
+/// `x ← K⁻¹ x` with the double-precision factor `l`.
+fn sweep_double(symbolic: &SymbolicCholesky<usize>, l: &[f64], x: &mut [f64], mem: &mut MemBuffer) {
+    let n = x.len();
+    LdltRef::new(symbolic, l).solve_in_place_with_conj(
+        Conj::No,
+        MatMut::from_column_major_slice_mut(x, n, 1),
+        Par::Seq,
+        MemStack::new(mem),
+    );
+}
+
+/// `x ← K⁻¹ x` with the single-precision factor `l`: `x` is rounded to single precision in
+/// `buffer`, swept there and returned in double.
+fn sweep_single(
+    symbolic: &SymbolicCholesky<usize>,
+    l: &[f32],
+    x: &mut [f64],
+    buffer: &mut Vec<f32>,
+    mem: &mut MemBuffer,
+) {
+    let n = x.len();
+    buffer.clear();
+    buffer.extend(x.iter().map(|&v| v as f32));
+    LdltRef::new(symbolic, l).solve_in_place_with_conj(
+        Conj::No,
+        MatMut::from_column_major_slice_mut(buffer, n, 1),
+        Par::Seq,
+        MemStack::new(mem),
+    );
+    for (x, &y) in x.iter_mut().zip(buffer.iter()) {
+        *x = f64::from(y);
+    }
+}
+
+/// `r = b − K x` for the symmetric matrix given by its lower triangle.
+fn residual(pattern: &Pattern, values: &[f64], x: &[f64], b: &[f64], r: &mut Vec<f64>) {
+    r.clear();
+    r.extend_from_slice(b);
+    for (c, &xc) in x.iter().enumerate() {
+        let range = pattern.col_ptr[c]..pattern.col_ptr[c + 1];
+        let mut sum = 0.0;
+        for (&row, &v) in pattern.row_idx[range.clone()].iter().zip(&values[range]) {
+            r[row] -= v * xc;
+            if row != c {
+                sum += v * x[row];
+            }
+        }
+        r[c] -= sum;
     }
 }
 
 /// Number of negative entries of `D` in the LDLᵀ factor with structure `symbolic` and values
-/// `l` (faer's layout: `D` on the diagonal of `L`).
-pub fn negative_pivots(symbolic: &SymbolicCholesky<usize>, l: &[f64]) -> usize {
+/// `l` (faer's layout: `D` on the diagonal of `L`), in either precision.
+pub fn negative_pivots<T: Copy + PartialOrd + Default>(
+    symbolic: &SymbolicCholesky<usize>,
+    l: &[T],
+) -> usize {
+    let zero = T::default();
     match symbolic.raw() {
         SymbolicCholeskyRaw::Supernodal(s) => (0..s.n_supernodes())
             .map(|k| {
@@ -261,13 +378,13 @@ pub fn negative_pivots(symbolic: &SymbolicCholesky<usize>, l: &[f64]) -> usize {
                 let start = s.col_ptr_for_val()[k];
                 let rows = (s.col_ptr_for_val()[k + 1] - start) / (end - begin);
                 (0..end - begin)
-                    .filter(|&j| l[start + j * rows + j] < 0.0)
+                    .filter(|&j| l[start + j * rows + j] < zero)
                     .count()
             })
             .sum(),
         SymbolicCholeskyRaw::Simplicial(s) => s.col_ptr()[..s.nrows()]
             .iter()
-            .filter(|&&p| l[p] < 0.0)
+            .filter(|&&p| l[p] < zero)
             .count(),
     }
 }

@@ -11,7 +11,7 @@ pub mod secant;
 pub mod settings;
 
 pub use error::SolveError;
-pub use linear::{KeptPrecision, LinearSolver};
+pub use linear::{LinearSolver, Precision};
 pub use newton::Solver;
 pub use report::{IncrementReport, StepReport};
 pub use settings::{LineSearchSettings, NewtonSettings, TangentReuse};
