@@ -1,8 +1,9 @@
 //! Benchmark of the sparse linear algebra on the full-resolution lumbar tangent (12 288
-//! hexahedra, 37 648 equations): for each fill-reducing ordering, the symbolic analysis, the
-//! numeric LDLᵀ factorisation and the solve with the factor (double, and single precision from
-//! the double factor), with nnz(L), the factorisation flops and the relative residual
-//! `‖K x − b‖ / ‖b‖` of each solve; and the inertia of `D` (negative pivots).
+//! hexahedra, 37 648 equations): for each fill-reducing ordering (and faer's supernode
+//! relaxation or none), the symbolic analysis, the numeric LDLᵀ factorisation in double and
+//! in single precision, the solves (double factor; double factor rounded to single; single
+//! factor, refined once in double), with nnz(L), the factorisation flops and the relative
+//! residual `‖K x − b‖ / ‖b‖` of each solve; and the inertia of `D` (negative pivots).
 //!
 //! The tangent is assembled (one thread) at the state of the coupled component after
 //! `POINTS` points of a `OF`-point trunk flexion (`spine_tissue::benchmark::trunk_flexion_inputs`,
@@ -236,11 +237,16 @@ struct Variant {
 }
 
 impl Variant {
-    fn new(a: &Matrix, name: String, perm: Option<(&[usize], &[usize])>) -> Self {
+    fn new(
+        a: &Matrix,
+        name: String,
+        perm: Option<(&[usize], &[usize])>,
+        params: CholeskySymbolicParams<'_>,
+    ) -> Self {
         let ordering = ordering(perm, a.n);
         let t = Instant::now();
         let symbolic: SymbolicCholesky<usize> =
-            factorize_symbolic_cholesky(a.structure(), Side::Lower, ordering, Default::default())
+            factorize_symbolic_cholesky(a.structure(), Side::Lower, ordering, params)
                 .expect("symbolic");
         let symbolic_time = t.elapsed().as_secs_f64();
         let req = StackReq::any_of(&[
@@ -348,10 +354,13 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     };
     let mut variants = Vec::new();
     let mut fills = Vec::new();
-    for kind in [
-        None,
-        Some(OrderingKind::Amd),
-        Some(OrderingKind::NestedDissection),
+    // The last variant: nested dissection with the fundamental supernodes only (faer
+    // relaxes supernodes by default, storing explicit zeros for denser blocks).
+    for (kind, relax) in [
+        (None, true),
+        (Some(OrderingKind::Amd), true),
+        (Some(OrderingKind::NestedDissection), true),
+        (Some(OrderingKind::NestedDissection), false),
     ] {
         let t = Instant::now();
         let perm = kind.map(|k| fill_ordering(a.structure(), k));
@@ -359,10 +368,15 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         let p = perm.as_ref().map(|(f, i)| (f.as_slice(), i.as_slice()));
         let ordering = ordering(p, a.n);
         fills.push(fill(&a, ordering));
-        let name = kind.map_or("faer AMD".into(), |k| {
+        let mut name = kind.map_or("faer AMD".into(), |k| {
             format!("{k:?}, dense last ({:.0} ms)", 1e3 * order_time)
         });
-        variants.push(Variant::new(&a, name, p));
+        let mut params = CholeskySymbolicParams::default();
+        if !relax {
+            params.supernodal_params.relax = None;
+            name += ", fundamental supernodes";
+        }
+        variants.push(Variant::new(&a, name, p, params));
     }
     // Interleaved repetitions: every variant once per round.
     for _ in 0..reps {
