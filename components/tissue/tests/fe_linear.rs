@@ -4,7 +4,8 @@
 //! flops than minimum degree on the annulus ring, the unpivoted LDLᵀ solves the system and
 //! its inertia has exactly one negative pivot (the cavity's), and the mixed-precision solves
 //! (single factor; the solve after the factorisation refined once in double) agree with the
-//! double ones, bit-identically run to run.
+//! double ones, bit-identically run to run, and fall back to the double factorisation on a
+//! matrix that is singular in single precision.
 
 use faer::sparse::linalg::cholesky::{
     factorize_symbolic_cholesky, CholeskySymbolicParams, SymbolicCholeskyRaw, SymmetricOrdering,
@@ -215,4 +216,24 @@ fn mixed_precision_agrees_with_double_and_is_deterministic() {
     );
     assert!(r_refined < 1e-12 && gap(&refined) < 1e-12);
     assert!(r_single < 1e-6 && gap(&single) < 1e-6);
+}
+
+#[test]
+fn mixed_precision_falls_back_to_double_on_an_ill_conditioned_matrix() {
+    // [[1, 1 − 1e-9], [1 − 1e-9, 1]]: condition number 2e9; in single precision the
+    // off-diagonal rounds to 1 and the matrix is singular.
+    let (pattern, _) = Pattern::from_pairs(2, &[(1, 0)]);
+    let c = 1.0 - 1e-9;
+    let values = vec![1.0, c, 1.0];
+    let x_true = [1.0, -2.0];
+    let b = mul(&pattern, &values, &x_true);
+    let mut solver = LinearSolver::new();
+    assert_eq!(solver.precision, Precision::Mixed);
+    let mut x = b.clone();
+    solver.solve(&pattern, &values, &mut x).unwrap();
+    assert_eq!(solver.double_fallbacks, 1);
+    assert_eq!(solver.lu_fallbacks, 0);
+    let e: Vec<f64> = x.iter().zip(&x_true).map(|(p, q)| p - q).collect();
+    println!("error {:.1e}", norm(&e) / norm(&x_true));
+    assert!(norm(&e) < 1e-7 * norm(&x_true));
 }
