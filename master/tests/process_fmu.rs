@@ -5,6 +5,8 @@
 
 #[path = "../../components/fmi/tests/common/mod.rs"]
 mod common;
+#[path = "common/domain.rs"]
+mod domain;
 
 use common::{compile, pack, Layout};
 use spine_host::Domain;
@@ -48,9 +50,7 @@ fn spine(file: &Path, domain: &Domain) -> Output {
 #[test]
 fn fmu_in_a_host_gives_the_same_bytes_as_in_process_with_iteration() {
     let dir = tempfile::tempdir().unwrap();
-    let d = Domain {
-        name: Some(format!("spinetest-fmu-{}", std::process::id())),
-    };
+    let d = domain::domain("fmu", "host");
     let so = compile(dir.path(), &[]);
     pack(dir.path(), "decay.fmu", &Layout::whole(&so));
     for (name, process) in [("inproc", "in-process"), ("separate", "separate")] {
@@ -88,11 +88,5 @@ fn fmu_in_a_host_gives_the_same_bytes_as_in_process_with_iteration() {
         messages.push(first.replace(&format!("{name}.xml"), "X"));
     }
     assert_eq!(messages[0], messages[1]);
-    let left: Vec<PathBuf> = d
-        .files()
-        .into_iter()
-        .filter(|f| !f.to_string_lossy().ends_with(".global_mgmt"))
-        .collect();
-    assert_eq!(left, Vec::<PathBuf>::new());
-    d.remove().unwrap();
+    domain::assert_clean(d);
 }
