@@ -4,13 +4,11 @@
 
 mod common;
 
-use common::{block, block_mapped, distorted_hexahedron, neo_hookean_uniaxial};
+use common::{block, block_mapped, distorted_hexahedron, fibres_30, neo_hookean_uniaxial};
 use nalgebra::{Matrix3, Point3, Vector3};
 use spine_tissue::element::mean_dilatation::{evaluate, gauss_point_states};
 use spine_tissue::element::VolumetricTreatment;
-use spine_tissue::material::{
-    cauchy_stress, fibre_pair, Hgo, HgoParams, Hyperelastic, LocalFrame, NeoHookean,
-};
+use spine_tissue::material::{cauchy_stress, Hgo, HgoParams, Hyperelastic, NeoHookean};
 use spine_tissue::model::{Model, State};
 use spine_tissue::results::{Results, Stresses};
 use spine_tissue::solver::{NewtonSettings, Solver};
@@ -124,8 +122,7 @@ fn element_tangent_matches_finite_differences() {
             -0.12 * (s * 0.4).sin(),
         );
     }
-    let frame = LocalFrame::from_circumferential_axial(Vector3::x(), Vector3::z()).unwrap();
-    let fib = fibre_pair(&frame, 30f64.to_radians()).to_vec();
+    let fib = fibres_30();
     let hgo = Hgo::new(HgoParams::seed_annulus(2.0, 20.0)).unwrap();
     let nh = NeoHookean::new(0.25, 0.3).unwrap();
     let cases: [(&dyn Hyperelastic, &[Vector3<f64>]); 2] = [(&hgo, &fib), (&nh, &[])];

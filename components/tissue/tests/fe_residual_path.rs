@@ -5,7 +5,7 @@
 
 mod common;
 
-use common::{block, distorted_hexahedron};
+use common::{block, distorted_hexahedron, fibres_30, set_fibres};
 use nalgebra::{Matrix3, Point3, UnitQuaternion, Vector3};
 use spine_tissue::assembly::{Assembler, Request};
 use spine_tissue::element::gauss::CUBE_2X2X2;
@@ -14,7 +14,7 @@ use spine_tissue::element::mean_dilatation::{
     evaluate_into, reference_gradients, ElementInput, ElementResponse, Outputs,
 };
 use spine_tissue::element::VolumetricTreatment;
-use spine_tissue::material::{fibre_pair, Hgo, HgoParams, Hyperelastic, LocalFrame, NeoHookean};
+use spine_tissue::material::{Hgo, HgoParams, Hyperelastic, NeoHookean};
 use spine_tissue::model::{DofMap, Model, State};
 use spine_tissue::rigid::RigidBody;
 use std::sync::Arc;
@@ -72,8 +72,7 @@ fn spatial_gradient_force(
 #[test]
 fn residual_only_element_force_is_bitwise_the_full_one_and_the_old_formula() {
     let (x0, x) = element();
-    let frame = LocalFrame::from_circumferential_axial(Vector3::x(), Vector3::z()).unwrap();
-    let fib = fibre_pair(&frame, 30f64.to_radians()).to_vec();
+    let fib = fibres_30();
     let hgo = Hgo::new(HgoParams::seed_annulus_anterior()).unwrap();
     let nh = NeoHookean::new(0.25, 0.3).unwrap();
     let cases: [(&dyn Hyperelastic, &[Vector3<f64>]); 2] = [(&hgo, &fib), (&nh, &[])];
@@ -123,11 +122,7 @@ fn residual_only_assembly_is_bitwise_the_residual_of_the_tangent_assembly() {
     let hgo = Hgo::new(HgoParams::seed_annulus(2.0, 20.0)).unwrap();
     let m = model.add_material(Arc::new(hgo));
     let grid = block(&mut model, [0.0; 3], [4.0, 3.0, 5.0], [3, 2, 4], m);
-    let frame = LocalFrame::from_circumferential_axial(Vector3::x(), Vector3::z()).unwrap();
-    let fibres = fibre_pair(&frame, 30f64.to_radians()).to_vec();
-    for el in &mut model.elements {
-        el.fibres = fibres.clone();
-    }
+    set_fibres(&mut model, &fibres_30());
     let top = model.add_body(RigidBody::new("top", Point3::new(2.0, 1.5, 5.0)));
     for n in grid.layer(2, 4) {
         model.tie(n, top).unwrap();

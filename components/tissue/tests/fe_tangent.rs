@@ -4,11 +4,11 @@
 
 mod common;
 
-use common::block;
+use common::{block, fibres_30, set_fibres};
 use nalgebra::{DMatrix, Point3, Vector3};
 use spine_tissue::assembly::{Assembler, Request};
 use spine_tissue::contact::{ContactPair, ContactPoint, TriangleSurface};
-use spine_tissue::material::{fibre_pair, Hgo, HgoParams, LocalFrame};
+use spine_tissue::material::{Hgo, HgoParams};
 use spine_tissue::model::{DofMap, Model, State};
 use spine_tissue::rigid::{Load, RigidBody};
 use spine_tissue::solver::{NewtonSettings, Solver};
@@ -21,11 +21,7 @@ fn model(contact: u8) -> Model {
     let hgo = Hgo::new(HgoParams::seed_annulus(1.0, 5.0)).unwrap();
     let m = model.add_material(Arc::new(hgo));
     let grid = block(&mut model, [0.0; 3], [4.0, 4.0, 4.0], [2, 2, 2], m);
-    let frame = LocalFrame::from_circumferential_axial(Vector3::x(), Vector3::z()).unwrap();
-    let fibres = fibre_pair(&frame, 30f64.to_radians()).to_vec();
-    for el in &mut model.elements {
-        el.fibres = fibres.clone();
-    }
+    set_fibres(&mut model, &fibres_30());
     let base = model.add_body(RigidBody::new("base", Point3::new(2.0, 2.0, 0.0)).fixed());
     let top = model.add_body(RigidBody::new("top", Point3::new(2.0, 2.0, 4.0)));
     for n in grid.layer(2, 0) {

@@ -2,7 +2,22 @@
 #![allow(dead_code)]
 
 use nalgebra::{Point3, Vector3};
+use spine_tissue::material::{fibre_pair, LocalFrame};
 use spine_tissue::model::Model;
+
+/// The annulus fibre pair at ±30° from the circumferential axis x, in the plane it spans
+/// with the axial axis z (unit vectors, global frame).
+pub fn fibres_30() -> Vec<Vector3<f64>> {
+    let frame = LocalFrame::from_circumferential_axial(Vector3::x(), Vector3::z()).unwrap();
+    fibre_pair(&frame, 30f64.to_radians()).to_vec()
+}
+
+/// Gives every element of `model` the `fibres`.
+pub fn set_fibres(model: &mut Model, fibres: &[Vector3<f64>]) {
+    for el in &mut model.elements {
+        el.fibres = fibres.to_vec();
+    }
+}
 
 /// Reference nodes (mm) of a distorted unit hexahedron, C3D8 order (no face is flat and no
 /// edge is axis-aligned, so that every term of the element formulas is exercised).
