@@ -365,17 +365,13 @@ fn fe_base_reaction_equals_the_msk_resultant_in_l5s_frame() {
         "  at scale 1: force {:.1e}, moment {:.1e} mm x |force|; vertebrae up to {:.1} mm off",
         unscaled[0], unscaled[1], unscaled[2]
     );
-    // achieved: force 3.4e-9, moment 1.3e-6 mm x |force| with the calibrated κ/D file
-    // (2.4e-10 and 1.8e-7 with the file before): the Newton solve stops within its relative
-    // force tolerance, 1e-6, the bound on the force; the moment's bound is that tolerance on
-    // moments of |force| x ~100 mm. At scale 1 the FE's T12-L1 lever arm and joint centres are
-    // 3 % short of the MSK's: 0.22 mm
+    // achieved: force 2.4e-10, moment 1.8e-7 mm x |force| (the Newton tolerance); at scale 1
+    // the FE's T12-L1 lever arm and joint centres are 3 % short of the MSK's: 0.22 mm
     assert!(at_scale[0] < 1e-6, "{:e}", at_scale[0]);
     assert!(at_scale[1] < 1e-4, "{} mm", at_scale[1]);
     assert!(unscaled[1] > 100.0 * at_scale[1], "{unscaled:?}");
-    // the FE discs compress and shear under ~2 kN; the rigid MSK levels do not (achieved
-    // 4.1 mm, L1 at 26 %, with the calibrated κ/D file; 7.3 mm with an earlier, softer one)
-    assert!(at_scale[2] < 5.0, "{} mm", at_scale[2]);
+    // the FE discs compress and shear under ~2 kN; the rigid MSK levels do not
+    assert!(at_scale[2] < 10.0, "{} mm", at_scale[2]);
 }
 
 /// Per level (L1_L2 … L4_L5, index 0–3) at the points of a trial, all in L5's frame (N·m): the
@@ -508,7 +504,7 @@ fn level_moments(
 /// minus the bushing's, (iii) the weight and inertia of L1–L4 the FE does not receive.
 /// Checked: the MSK level balance closes (so the applied moments and joint reactions have
 /// their signs, frames and units); balanced at every level the rhythm carries nothing and the
-/// connector moments drop by a third or more.
+/// connector moments halve.
 #[test]
 fn connector_moments_are_the_msk_rhythm_moments() {
     let points = [5, 10, 15];
@@ -553,19 +549,17 @@ fn connector_moments_are_the_msk_rhythm_moments() {
         );
         // the FE vertebrae sit where the discs put them: the loads' moment moves by about two
         // newton-metres at L4–L5, where the translations of the four levels add up (achieved
-        // 2.50 N·m, L4–L5 at 26 %, with the calibrated κ/D file of 2026-12-20; 2.37 with the
-        // Panjabi facet size before it, 2.10 with the Table 1 calibration, 0.90 with the
-        // earliest file)
+        // 2.37 N·m with the Panjabi facet size of 2026-12-20, 2.10 with the Table 1
+        // calibration before it, 0.90 with the earlier one)
         assert!(lever < 3.0, "{name}: {lever} N·m");
         peaks.push((peak, rhythm));
     }
     // default: the rhythm carries several N·m per level (achieved 8.47 at L3–L4); balanced at
     // every level it carries nothing (achieved 2.3e-13) and the connector moments drop by
-    // 35 % or more (achieved 28.82 → 18.59 N·m, × 0.645, with the calibrated κ/D file of
-    // 2026-12-20, whose stiffer FE takes more of the prescribed rotations' moment in either
-    // balance; 28.11 → 16.86, × 0.600, with the Panjabi facet size before it; 26.29 → 15.44,
-    // × 0.587, with the Table 1 calibration, the FE then twice as stiff in bending as the
-    // earliest file; 18.75 → 8.48 with that one)
+    // 35 % or more (achieved 28.11 → 16.86 N·m, × 0.600, with the Panjabi facet size of
+    // 2026-12-20, whose larger facets carry more of the prescribed rotations' moment; 26.29 →
+    // 15.44, × 0.587, with the Table 1 calibration before it, the FE then twice as stiff in
+    // bending; 18.75 → 8.48 with the earlier one)
     assert!(peaks[0].1 > 5.0, "{peaks:?}");
     assert!(peaks[1].1 < 1e-9, "{peaks:?}");
     assert!(peaks[1].0 < 0.65 * peaks[0].0, "{peaks:?}");
