@@ -45,13 +45,20 @@ fn assert_rows(extra: &[&str], failing: &[&str]) -> tempfile::TempDir {
     dir
 }
 
-/// The default parameter file, calibrated to Table 1 as `spine fe validate` reads it and to
-/// the in-vitro ranges: every checked row passes at the coarse mesh, exit code 0
-/// (docs/tissue-lumbar-model.md, *Calibration*; at the full mesh L3-L4 lateral bending is
-/// 0.744 of Table 1, *What does not pass*).
+/// The default parameter file, calibrated to Table 1 as `spine fe validate` reads it: the
+/// lateral bending stiffness of L2-L3 to L4-L5 (61-67 % of Table 1) and the axial rotation
+/// stiffness of L3-L4 and L4-L5 (68 %) are below its -25 % bound; every other checked row,
+/// the four ranges of motion included, passes (docs/tissue-lumbar-model.md, *Calibration*).
 #[test]
 fn fe_validate_coarse_default_table_and_every_file() {
-    let dir = assert_rows(&[], &[]);
+    let failing = [
+        "L2_L3 stiffness lateral_bending",
+        "L3_L4 stiffness lateral_bending",
+        "L4_L5 stiffness lateral_bending",
+        "L3_L4 stiffness axial_rotation",
+        "L4_L5 stiffness axial_rotation",
+    ];
+    let dir = assert_rows(&[], &failing);
     for name in [
         "lumbar-joints.xml",
         "validation.csv",
@@ -99,29 +106,17 @@ fn fe_validate_coarse_default_table_and_every_file() {
     assert!(svg.starts_with("<svg ") && svg.trim_end().ends_with("</svg>"));
 }
 
-/// The seed's own κ = 0.27 and D = 0.3 MPa⁻¹ on this geometry (the calibration's starting
-/// point): lateral bending of L2-L3 to L4-L5 and axial rotation of L3-L4 and L4-L5 fall below
-/// Table 1 − 25 % and the L1-L5 extension above the in-vitro range; the command exits 1 and
-/// still writes every file.
+/// The alternative parameter file with the nearly incompressible annulus (κ 0.26, D 0.025
+/// MPa⁻¹, facet angles and tip gaps retuned; docs/tissue-lumbar-model.md, *An alternative
+/// calibration*): every checked row passes at the coarse mesh, exit code 0.
 #[test]
-fn fe_validate_seed_kappa_and_d_fail_their_rows_with_exit_1() {
-    let dir = tempfile::tempdir().expect("temp dir");
-    let file = dir.path().join("seed-kappa-d.xml");
-    let default = "d_per_MPa=\"0.005\" kappa=\"0.26\"";
-    assert!(spine_tissue::lumbar::DEFAULT_PARAMETERS_XML.contains(default));
-    let text = spine_tissue::lumbar::DEFAULT_PARAMETERS_XML
-        .replace(default, "d_per_MPa=\"0.3\" kappa=\"0.27\"");
-    std::fs::write(&file, text).expect("write");
-    let failing = [
-        "L2_L3 stiffness lateral_bending",
-        "L3_L4 stiffness lateral_bending",
-        "L4_L5 stiffness lateral_bending",
-        "L3_L4 stiffness axial_rotation",
-        "L4_L5 stiffness axial_rotation",
-        "L1_L5 range of motion extension at 7.5 N*m",
-    ];
-    let out = assert_rows(&["--parameters", file.to_str().expect("utf-8")], &failing);
-    assert!(out.path().join("validation.csv").is_file());
+fn fe_validate_coarse_nearly_incompressible_file_passes_every_row() {
+    let file = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../scenarios/tissue/lumbar-fe-parameters-nearly-incompressible.xml"
+    );
+    assert!(std::path::Path::new(file).is_file(), "{file}");
+    assert_rows(&["--parameters", file], &[]);
 }
 
 #[test]

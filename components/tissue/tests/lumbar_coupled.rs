@@ -63,24 +63,23 @@ fn flexion_40_degrees_and_back_in_100_points() {
             }
         }
     }
-    // Flexion with growing muscle and T12–L1 loads raises the L4–L5 pressure above the upright
-    // value (achieved with the calibrated κ 0.26, D 0.005 annulus: 1.24x, 0.489 -> 0.608 MPa,
-    // the nearly incompressible annulus carrying more of the compression; 1.40x with the
-    // seed's κ and D).
+    // Flexion with growing muscle and T12–L1 loads raises the L4–L5 pressure well above the
+    // upright value (achieved with the Table 1 calibration and the Panjabi facet size: 1.40x,
+    // 0.53 -> 0.74 MPa).
     let upright = first.expect("first")[3];
     eprintln!(
         "L4_L5 pressure {:.4e} -> {peak_pressure:.4e} Pa, posterior annulus von Mises {:.4e} -> {peak_von_mises:.4e} Pa",
         upright.intradiscal_pressure, upright.annulus_von_mises_posterior_peak
     );
     assert!(
-        peak_pressure > 1.2 * upright.intradiscal_pressure,
+        peak_pressure > 1.35 * upright.intradiscal_pressure,
         "{peak_pressure} vs {}",
         upright.intradiscal_pressure
     );
     eprintln!("Newton iterations per level: {iterations:?}");
     assert!(
-        // Achieved 485 to 539 (the calibrated κ 0.26, D 0.005 annulus; 466 to 532 with the
-        // seed's κ and D).
+        // Achieved 466 to 532 (the Table 1 calibration with the Panjabi facet size; 477 to
+        // 513 before it).
         iterations.iter().all(|&i| i < 100 * 6),
         "{iterations:?} Newton iterations"
     );

@@ -75,19 +75,19 @@ fn compare(inputs: &[PointInputs], bound: f64) {
     assert!(reused == again, "a second run differs");
 }
 
-/// Achieved 1.49e-6 of range (the calibrated κ 0.26, D 0.005 annulus): the L4–L5 facet force
-/// at point 73 (81.24942 vs 81.24954 N), within the force tolerance (1e-6 of the level's
-/// reactions) that lets both stop; full Newton ends its last iteration quadratically closer
-/// than a quasi-Newton iteration. (1.25e-5 with the seed's κ and D: the L4–L5 facet force of
-/// 72 N at point 26.)
+/// Achieved 1.25e-5 of range (the Table 1 calibration with the Panjabi facet size, whose
+/// facet points have twice the contact area and stiffness): the L4–L5 facet force at point 26
+/// (72.238379 vs 72.238052 N), within the force tolerance (1e-6 of the level's reactions)
+/// that lets both stop; full Newton ends its last iteration quadratically closer than a
+/// quasi-Newton iteration. (9.9e-7 before the facet size change: 21.5 N at point 40.)
 #[test]
 fn kept_tangent_matches_full_newton_on_the_flexion_sequence() {
-    compare(&flexion(), 2e-6);
+    compare(&flexion(), 2e-5);
 }
 
-/// Achieved 3.23e-7 of range (the calibrated annulus: the L4–L5 von Mises peak at point 8;
-/// 1.74e-6 with the seed's κ and D, the L3–L4 facet force of 130 N at point 2).
+/// Achieved 1.74e-6 of range (the Panjabi facet size: the L3–L4 facet force of 130 N at
+/// point 2, 8.5e-4 N off; 6.2e-7 before it, the L4–L5 von Mises peak at point 4).
 #[test]
 fn kept_tangent_matches_full_newton_in_lateral_bending_and_axial_rotation() {
-    compare(&lateral_axial(), 5e-7);
+    compare(&lateral_axial(), 2.5e-6);
 }
