@@ -16,9 +16,10 @@
   at 0.27 and 0.3 with its CT geometry, the default keeps those), the facet angles inside the
   ranges of Masharawi 2004 and the tip gaps retuned. All 17 checked rows pass at the coarse
   mesh (CI); at the full mesh 15 pass, the lateral bending stiffness of L3-L4 and L4-L5 is
-  0.729 and 0.739 of Table 1. What it costs against the default: the L4-L5 pressure at 1000 N is
-  lower (0.734 MPa at the full mesh against 0.730, target 0.842), and the full-resolution
-  study takes 1.5x the FE time (812.6 s wall against 543.2 s, over its 10-minute target).
+  0.729 and 0.739 of Table 1. What it costs against the default: in the coupled study the disc
+  pressure falls further below the seed's eq. (6) (AB1 T1 0.73 of it against 0.84), and the
+  full-resolution study takes 1.5x the FE time (812.6 s wall against 543.2 s, over its
+  10-minute target).
 -->
 <LumbarFeParameters version="1">
 
