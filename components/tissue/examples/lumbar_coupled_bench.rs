@@ -9,7 +9,7 @@
 //! 40° and back, rotations shared over the four levels, erector-spinae-like muscle pairs on
 //! L1–L4 and the T12–L1 load growing with the flexion.
 //!
-//! `cargo run --release -p spine-tissue --example lumbar_coupled_bench [-- POINTS [coarse|full] [THREADS [RTOL CTOL]]] [--full-newton] [--ratio=R] [--updates=N] [--iterations=N] [--extrapolation=N] [--per-point] [--verbose]`
+//! `cargo run --release -p spine-tissue --example lumbar_coupled_bench [-- POINTS [coarse|full] [THREADS [RTOL CTOL]]] [--full-newton] [--ratio=R] [--updates=N] [--iterations=N] [--extrapolation=N] [--parameters=FILE] [--per-point] [--verbose]`
 //! (RTOL, CTOL: relative force and displacement-correction tolerances, default the solver's
 //! 1e-6; CalculiX's defaults are 0.005 and 0.01; `--full-newton`: a fresh tangent every
 //! iteration instead of the component's default, the kept tangent with BFGS updates;
@@ -17,7 +17,8 @@
 //! BFGS updates and iterations before a fresh tangent, default `KEPT_RATIO`, `KEPT_UPDATES`
 //! and `KEPT_ITERATIONS`; `--extrapolation`: the number of
 //! past points the start is extrapolated through, default `EXTRAPOLATION_POINTS`, 0 = the
-//! linearised predictor; `--per-point`: each point's wall and thread CPU time and counts, the
+//! linearised predictor; `--parameters`: a lumbar parameter file instead of the embedded
+//! default (e.g. `scenarios/tissue/lumbar-fe-parameters-nearly-incompressible.xml`); `--per-point`: each point's wall and thread CPU time and counts, the
 //! data of the cost model in `docs/performance.md`; `--verbose`: that and every iteration's
 //! residuals). CPU times are the main thread's (`/proc/thread-self/schedstat`): with one
 //! thread all the solving, with more the levels' other threads are not in it.
@@ -26,7 +27,7 @@ use spine_tissue::benchmark::{median, thread_cpu_seconds, trunk_flexion_inputs};
 use spine_tissue::lumbar::component::{
     CoupledLumbar, CoupledSettings, EXTRAPOLATION_POINTS, KEPT_ITERATIONS, KEPT_RATIO, KEPT_UPDATES,
 };
-use spine_tissue::lumbar::MeshResolution;
+use spine_tissue::lumbar::{LumbarParameters, MeshResolution};
 use spine_tissue::solver::{NewtonSettings, TangentReuse};
 use std::time::Instant;
 
@@ -44,6 +45,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let iterations: usize = flag("iterations").map_or(Ok(KEPT_ITERATIONS), |s| s.parse())?;
     let extrapolation: usize =
         flag("extrapolation").map_or(Ok(EXTRAPOLATION_POINTS), |s| s.parse())?;
+    let parameters = match flag("parameters") {
+        Some(file) => LumbarParameters::from_file(std::path::Path::new(&file))?,
+        None => LumbarParameters::default(),
+    };
     let args: Vec<String> = all.into_iter().filter(|a| !a.starts_with("--")).collect();
     let points: usize = args.first().map_or(Ok(100), |s| s.parse())?;
     let mesh = match args.get(1).map(String::as_str) {
@@ -78,6 +83,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             ..defaults
         },
         extrapolation,
+        parameters,
         ..Default::default()
     })?;
     println!(
