@@ -6,6 +6,7 @@
 //! `δx = δt + δθ × r`, with the exact second-order term) and then to equations.
 //! The residual is `∂Π/∂q − f_ext` (internal minus external), in N, N·mm and mm³.
 
+pub mod bucket;
 pub mod cavities;
 pub mod contacts;
 pub mod elements;

@@ -1,5 +1,7 @@
 //! Lower-triangle compressed sparse column pattern of the system matrix.
 
+use super::bucket::bucket;
+
 /// CSC pattern of the lower triangle (row ≥ column), rows sorted within each column.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Pattern {
@@ -24,22 +26,13 @@ impl Pattern {
             pairs.len() < u32::MAX as usize && n < u32::MAX as usize,
             "pattern too large"
         );
-        let mut bucket_ptr = vec![0usize; n + 1];
-        for &(_, c) in pairs {
-            bucket_ptr[c + 1] += 1;
-        }
-        for c in 0..n {
-            bucket_ptr[c + 1] += bucket_ptr[c];
-        }
-        // Rows and pair indices bucketed by column (sequential reads of `pairs`).
-        let mut fill = bucket_ptr.clone();
-        let mut rows = vec![0u32; pairs.len()];
-        let mut index = vec![0u32; pairs.len()];
-        for (i, &(r, c)) in pairs.iter().enumerate() {
-            rows[fill[c]] = r as u32;
-            index[fill[c]] = i as u32;
-            fill[c] += 1;
-        }
+        // (row, pair index) bucketed by column, as u32 (sequential reads of `pairs`).
+        let (bucket_ptr, bucketed) = bucket(
+            n,
+            pairs.len(),
+            |i| pairs[i].1,
+            |i| (pairs[i].0 as u32, i as u32),
+        );
         // `seen[r] == c + 1` marks row r as met in column c; `slot[r]` is then its position.
         let mut seen = vec![0usize; n];
         let mut slot = vec![0usize; n];
@@ -50,8 +43,8 @@ impl Pattern {
             let start = row_idx.len();
             seen[c] = c + 1;
             row_idx.push(c);
-            let bucket = bucket_ptr[c]..bucket_ptr[c + 1];
-            for &r in &rows[bucket.clone()] {
+            let run = bucket_ptr[c]..bucket_ptr[c + 1];
+            for &(r, _) in &bucketed[run.clone()] {
                 let r = r as usize;
                 if seen[r] != c + 1 {
                     seen[r] = c + 1;
@@ -62,7 +55,7 @@ impl Pattern {
             for (k, &r) in row_idx[start..].iter().enumerate() {
                 slot[r] = start + k;
             }
-            for (&r, &i) in rows[bucket.clone()].iter().zip(&index[bucket]) {
+            for &(r, i) in &bucketed[run] {
                 position[i as usize] = slot[r as usize];
             }
             col_ptr[c + 1] = row_idx.len();

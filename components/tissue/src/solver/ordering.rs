@@ -31,7 +31,8 @@ use faer::sparse::linalg::cholesky::simplicial::{
 };
 use faer::sparse::SymbolicSparseColMatRef;
 
-use super::permuted::bucket;
+use super::permuted::permuted_entries;
+use crate::assembly::bucket::bucket;
 
 /// Equations with more couplings than this factor times the median are numbered last.
 pub const DENSE_FACTOR: usize = 4;
@@ -202,16 +203,9 @@ fn permutation(order: &[usize], members: &[Vec<usize>], dense: &[bool]) -> Permu
 /// tree (no pattern of L is formed).
 pub fn factor_flops(a: SymbolicSparseColMatRef<'_, usize>, inv: &[usize]) -> f64 {
     let n = a.ncols();
-    // the permuted upper triangle by columns, rows unsorted
-    let pairs: Vec<(usize, usize)> = (0..n)
-        .flat_map(|c| {
-            a.row_idx_of_col_raw(c).iter().map(move |&r| {
-                let (i, j) = (inv[r], inv[c]);
-                (i.max(j), i.min(j))
-            })
-        })
-        .collect();
-    let (ptr, rows) = bucket(n, &pairs);
+    // the permuted upper triangle by columns (the lower one's rows), rows unsorted
+    let at = permuted_entries(a, inv);
+    let (ptr, rows) = bucket(n, at.len(), |k| at[k].0, |k| at[k].1);
     let upper = SymbolicSparseColMatRef::new_unsorted_checked(n, n, &ptr, None, &rows);
     let mut etree = vec![0isize; n];
     let mut counts = vec![0usize; n];

@@ -9,8 +9,9 @@
 //! scattered there while they are rounded to single precision (a pass that is needed anyway),
 //! and a right-hand side is permuted while it is rounded.
 
+use crate::assembly::bucket::bucket;
 use crate::assembly::Pattern;
-use faer::sparse::SymbolicSparseColMat;
+use faer::sparse::{SymbolicSparseColMat, SymbolicSparseColMatRef};
 
 /// The permuted pattern of a lower-triangle matrix.
 #[derive(Debug, Clone)]
@@ -28,23 +29,20 @@ pub struct PermutedPattern {
     position: Vec<usize>,
 }
 
-/// Counting sort of `(key, item)` pairs with keys below `n`, stable: the start of each key's
-/// run and the items key by key.
-pub fn bucket(n: usize, pairs: &[(usize, usize)]) -> (Vec<usize>, Vec<usize>) {
-    let mut ptr = vec![0usize; n + 1];
-    for &(key, _) in pairs {
-        ptr[key + 1] += 1;
-    }
-    for i in 0..n {
-        ptr[i + 1] += ptr[i];
-    }
-    let mut fill = ptr.clone();
-    let mut items = vec![0usize; pairs.len()];
-    for &(key, item) in pairs {
-        items[fill[key]] = item;
-        fill[key] += 1;
-    }
-    (ptr, items)
+/// `(row, column)` in the lower triangle of `P A Pᵀ` of every stored entry of the
+/// lower-triangle pattern `a`, column by column, with `inv[old] = new`.
+pub fn permuted_entries(
+    a: SymbolicSparseColMatRef<'_, usize>,
+    inv: &[usize],
+) -> Vec<(usize, usize)> {
+    (0..a.ncols())
+        .flat_map(|c| {
+            a.row_idx_of_col_raw(c).iter().map(move |&r| {
+                let (i, j) = (inv[r], inv[c]);
+                (i.max(j), i.min(j))
+            })
+        })
+        .collect()
 }
 
 impl PermutedPattern {
@@ -52,26 +50,24 @@ impl PermutedPattern {
     pub fn new(pattern: &Pattern, fwd: Vec<usize>, inv: Vec<usize>) -> Self {
         let n = pattern.n;
         // (row, column) of every value in the permuted lower triangle
-        let mut at = Vec::with_capacity(pattern.row_idx.len());
-        for c in 0..n {
-            for &r in &pattern.row_idx[pattern.col_ptr[c]..pattern.col_ptr[c + 1]] {
-                let (i, j) = (inv[r], inv[c]);
-                at.push((i.max(j), i.min(j)));
-            }
-        }
-        let pairs: Vec<(usize, usize)> = at.iter().enumerate().map(|(k, p)| (p.0, k)).collect();
-        let (_, by_row) = bucket(n, &pairs);
+        let structure = SymbolicSparseColMatRef::new_unsorted_checked(
+            n,
+            n,
+            &pattern.col_ptr,
+            None,
+            &pattern.row_idx,
+        );
+        let at = permuted_entries(structure, &inv);
+        let (_, by_row) = bucket(n, at.len(), |k| at[k].0, |k| k);
         // by column in row order: the rows of every column sorted
-        let pairs: Vec<(usize, usize)> = by_row.iter().map(|&k| (at[k].1, k)).collect();
-        let (lower_ptr, by_col) = bucket(n, &pairs);
+        let (lower_ptr, by_col) = bucket(n, by_row.len(), |p| at[by_row[p]].1, |p| by_row[p]);
         let mut position = vec![0usize; at.len()];
         for (p, &k) in by_col.iter().enumerate() {
             position[k] = p;
         }
         let lower_rows = by_col.iter().map(|&k| at[k].0).collect();
         // the upper triangle by the lower one's rows, in column order: rows sorted
-        let pairs: Vec<(usize, usize)> = by_col.iter().map(|&k| (at[k].0, k)).collect();
-        let (upper_ptr, by_upper) = bucket(n, &pairs);
+        let (upper_ptr, by_upper) = bucket(n, by_col.len(), |p| at[by_col[p]].0, |p| by_col[p]);
         let upper_rows = by_upper.iter().map(|&k| at[k].1).collect();
         let lower = SymbolicSparseColMat::new_checked(n, n, lower_ptr, None, lower_rows);
         let upper = SymbolicSparseColMat::new_checked(n, n, upper_ptr, None, upper_rows);
